@@ -23,7 +23,7 @@ help:
 	@echo "make figures         the book's figures into figures/ (also make fig-4.2 ...)"
 	@echo "make bench           error against run time tables (docs/benchmarks.md)"
 	@echo "make flume-geometry  the flume of book 4.2.2 in three set-ups (docs/validation-bingham.md)"
-	@echo "make references      regenerate reference/ (the stored outputs the tests diff against)"
+	@echo "make references      regenerate reference/ (the stored outputs the tests diff against; docs/references.md)"
 
 # Debian packages: installed when run as root, otherwise the exact apt-get line is printed.
 deps:

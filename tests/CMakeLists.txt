@@ -8,8 +8,7 @@ target_link_libraries(unit_tests PRIVATE sph GTest::gtest GTest::gtest_main)
 target_compile_definitions(unit_tests PRIVATE GEOSPH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
-# Pipeline and regression tests: every scene of data/ runs through the tools in a fresh
-# folder; scenes with a stored reference are diffed against it numerically.
+# Pipeline tests: every scene of data/ runs through the tools in a fresh folder.
 file(GLOB SCENES CONFIGURE_DEPENDS LIST_DIRECTORIES true ${CMAKE_SOURCE_DIR}/data/*)
 foreach(scene_dir ${SCENES})
   if(IS_DIRECTORY ${scene_dir} AND EXISTS ${scene_dir}/scene.txt)
@@ -19,6 +18,17 @@ foreach(scene_dir ${SCENES})
                      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${scene})
     set_tests_properties(pipeline.${scene} PROPERTIES TIMEOUT 900)
   endif()
+endforeach()
+# Regression tests: every recipe of reference/ (a short run of one mode or option) is diffed
+# against its stored outputs (docs/references.md).
+file(GLOB REFERENCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/reference/*/recipe)
+foreach(recipe ${REFERENCES})
+  get_filename_component(dir ${recipe} DIRECTORY)
+  get_filename_component(name ${dir} NAME)
+  add_test(NAME reference.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/reference.sh check
+                   ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR} ${name})
+  set_tests_properties(reference.${name} PROPERTIES TIMEOUT 600)
 endforeach()
 file(GLOB PIPELINE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/pipeline/test_*.sh)
 foreach(script ${PIPELINE_TESTS})

@@ -2,9 +2,13 @@
 // regression tests against reference/. Columns must match by name; every value must agree
 // within abs + rel * |reference| (per column from a tolerance file: lines 'COLUMN ABS REL',
 // '*' for the default). Prints the worst differences; exit status 1 when any is out.
+// --report lists the largest absolute difference of every column (how the tolerances of
+// reference/ were set: docs/references.md).
 #include <cmath>
 #include <cstdio>
+#include <algorithm>
 #include <map>
+#include <vector>
 
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
@@ -21,7 +25,8 @@ struct Tol {
 int body(int argc, char** argv) {
   sph::cli::Parser cli("compare", "REFERENCE RESULT [--tolerance FILE]",
                        "Compares two output tables column by column within tolerances.",
-                       {{"--tolerance", "", "FILE", "per-column tolerances: lines 'COLUMN ABS REL'"}},
+                       {{"--tolerance", "", "FILE", "per-column tolerances: lines 'COLUMN ABS REL'"},
+                        {"--report", "", "", "print the largest difference of every column"}},
                        2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) cli.problem("expected a reference and a result file");
@@ -44,6 +49,7 @@ int body(int argc, char** argv) {
     throw sph::InputError({b.path(), 0, "frames"},
                           std::to_string(b.blocks().size()) + " blocks, the reference has " +
                               std::to_string(a.blocks().size()));
+  std::vector<double> largest(a.names().size(), 0.0);
   long bad = 0, checked = 0;
   double worst = 0.0;
   std::string worst_where;
@@ -59,6 +65,7 @@ int body(int argc, char** argv) {
         const auto it = tol.find(a.names()[c]);
         const Tol t = it == tol.end() ? fallback : it->second;
         const double d = std::abs(ra[r][c] - rb[r][c]);
+        largest[c] = std::max(largest[c], d);
         const double allowed = t.abs + t.rel * std::abs(ra[r][c]);
         ++checked;
         if (d > allowed) {
@@ -73,6 +80,9 @@ int body(int argc, char** argv) {
         }
       }
   }
+  if (cli.has("--report"))
+    for (std::size_t c = 0; c < a.names().size(); ++c)
+      std::printf("largest difference %s %.3g\n", a.names()[c].c_str(), largest[c]);
   std::printf("compare %s: %ld values, %ld outside the tolerance\n", b.path().c_str(), checked, bad);
   if (bad) {
     std::printf("worst (%.3g x the tolerance): %s\n", worst, worst_where.c_str());

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Runs one scene of data/ through discretize, fc and dlsph in a fresh folder and checks the
-# outputs exist, hold no NaN and, where reference/<scene>/ holds stored outputs, agree with
-# them within the tolerances of reference/<scene>/tolerance (compare tool).
+# outputs exist and hold no NaN, and that FORCE.DAT is written exactly when the scene has
+# gauges. The diffs against stored outputs are the reference.* tests (reference.sh).
 # usage: run_scene.sh BUILD_DIR SOURCE_DIR SCENE
 set -eu
 B=$1; S=$2; SCENE=$3
@@ -17,10 +17,4 @@ if grep -hv '^#' "$W/MOVE.MGF" "$W/STEP.DAT" | grep -Eiq '(^| )[-+]?(nan|inf)'; 
   echo "non-finite values in the output"; exit 1
 fi
 if grep -q '^[0-9]* *GAUGE' "$W/2.dat"; then test -s "$W/FORCE.DAT"; else test ! -e "$W/FORCE.DAT"; fi
-if [ -d "$S/reference/$SCENE" ]; then
-  for f in STEP.DAT MOVE.MGF FORCE.DAT; do
-    [ -f "$S/reference/$SCENE/$f" ] || continue
-    "$B/compare" "$S/reference/$SCENE/$f" "$W/$f" --tolerance "$S/reference/$SCENE/tolerance"
-  done
-fi
 echo "pipeline $SCENE: ok"

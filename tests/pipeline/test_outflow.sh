@@ -42,8 +42,8 @@ awk '!/^#/ && NF>3 {c[$3]++} END{exit !(length(c) == 2)}' "$W/open/STEP.DAT" || 
 
 # The solid scheme (EP = 2): the column-collapse bars on a floor that ends 2 cm past them; what
 # falls off the end leaves, the rest goes on, and the masses add up.
-sed -e 's/^  0.6 0.0/  0.22 0.0/' "$S/data/column-collapse/scene.txt" > "$W/short-floor.txt"
-run_scene "$B" "$W/short-floor.txt" "$W/solid" outflow=1 spacing=0.01 dt=8e-5 steps=8000 output_every=400 ||
+
+run_scene "$B" "$S/tests/pipeline/scenes/solid-short-floor.txt" "$W/solid" outflow=1 spacing=0.01 dt=8e-5 steps=8000 output_every=400 ||
   fail "solid outflow run: $(tail -1 "$W/solid/dlsph.log")"
 line=$(grep '^outflow:' "$W/solid/dlsph.log") || fail "no outflow summary (solid)"
 echo "solid: $line"
