@@ -14,7 +14,7 @@
 #include "sph/core/error.h"
 #include "sph/io/atomic_file.h"
 #include "sph/io/provenance.h"
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 #include "sph/plot/curve_script.h"
 #include "sph/plot/gnuplot.h"
 #include "sph/plot/options.h"
@@ -87,12 +87,12 @@ int run(int argc, char** argv) {
 
   const std::string outdir = o.outdir.empty() ? plot::sibling_folder(o.file, "plots") : o.outdir;
   std::vector<plot::CurvePlot> plots;
-  const plot::ColumnData step = plot::read_column_file(o.file);
+  const io::ColumnData step = io::read_column_file(o.file);
   plots.push_back(plot::step_plot(step, plot::path_from(outdir, o.file), o.x, o.y, o.ids));
   std::cerr << "plotstep: " << o.file << ": " << step.table.rows << " rows, "
             << plots.back().series.size() << " particles\n";
   if (!o.force.empty()) {
-    const plot::ColumnData force = plot::read_column_file(o.force);
+    const io::ColumnData force = io::read_column_file(o.force);
     plots.push_back(plot::force_plot(force, plot::path_from(outdir, o.force)));
     std::cerr << "plotstep: " << o.force << ": " << force.table.rows << " rows, "
               << plots.back().series.size() << " gauges\n";

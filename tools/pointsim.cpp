@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "sph/core/error.h"
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/physics/drucker_prager.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/linear_elastic.h"

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 
 namespace sph::analysis {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "sph/core/error.h"
-#include "sph/io/records.h"
+#include "sph/core/parse_number.h"
 
 namespace sph::cli {
 
@@ -73,7 +73,7 @@ long Parser::get_long(const std::string& name, long fallback) {
   auto it = values_.find(name);
   if (it == values_.end()) return fallback;
   long v;
-  if (!io::parse_long(it->second, v)) {
+  if (!parse_long(it->second, v)) {
     problems_.push_back(name + ": '" + it->second + "' is not an integer");
     return fallback;
   }
@@ -84,7 +84,7 @@ double Parser::get_double(const std::string& name, double fallback) {
   auto it = values_.find(name);
   if (it == values_.end()) return fallback;
   double v;
-  if (!io::parse_double(it->second, v)) {
+  if (!parse_double(it->second, v)) {
     problems_.push_back(name + ": '" + it->second + "' is not a finite number");
     return fallback;
   }

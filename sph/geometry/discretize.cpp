@@ -21,7 +21,7 @@ std::string point_text(Vec2 p) {
 }
 }  // namespace
 
-Discretization discretize(const io::Scene& sc) {
+Discretization discretize(const Scene& sc) {
   Discretization out;
   const double dx = sc.params.spacing;
   if (!(dx > 0)) throw sph::InputError({sc.path, 0, "spacing"}, "must be positive");
@@ -31,11 +31,11 @@ Discretization discretize(const io::Scene& sc) {
 
   // Materials: the first contour listed that holds a lattice point owns it.
   std::vector<Vec2> taken;
-  for (const io::MaterialSpec& m : sc.materials) {
+  for (const MaterialSpec& m : sc.materials) {
     int count = 0;
     for (const Vec2& p : fill_lattice(m.contour, dx)) {
       bool owned = false;
-      for (const io::MaterialSpec& earlier : sc.materials) {
+      for (const MaterialSpec& earlier : sc.materials) {
         if (&earlier == &m) break;
         if (contains(earlier.contour, p)) { owned = true; break; }
       }
@@ -61,7 +61,7 @@ Discretization discretize(const io::Scene& sc) {
   Vec2 centre;
   {
     double area = 0.0;
-    for (const io::MaterialSpec& m : sc.materials) {
+    for (const MaterialSpec& m : sc.materials) {
       const double a = std::abs(signed_area(m.contour));
       centre += centroid(m.contour) * a;
       area += a;
@@ -88,7 +88,7 @@ Discretization discretize(const io::Scene& sc) {
   };
   std::map<std::string, int> gauge_index;
   for (std::size_t wi = 0; wi < sc.walls.size(); ++wi) {
-    const io::WallSpec& w = sc.walls[wi];
+    const WallSpec& w = sc.walls[wi];
     int side = w.side;
     if (side == 0) {
       if (sc.materials.empty())
@@ -190,7 +190,7 @@ Discretization discretize(const io::Scene& sc) {
   p.gauges = gauges;
   p.particle_count = n;
   p.tracks.clear();
-  for (const io::TrackSpec& t : sc.tracks) {
+  for (const TrackSpec& t : sc.tracks) {
     if (t.by_id) {
       if (t.id > n)
         throw sph::InputError({sc.path, t.line, "track id"},

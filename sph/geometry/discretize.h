@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/io/scene_file.h"
+#include "sph/geometry/scene.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::geometry {
@@ -18,6 +18,6 @@ struct Discretization {
 // Fills the contours, lays the boundary layers, numbers the particles (material particles
 // top to bottom and left to right, then the boundary) and resolves tracked points. Throws
 // InputError naming the scene line for overlapping or stray particles.
-Discretization discretize(const io::Scene& scene);
+Discretization discretize(const Scene& scene);
 
 }  // namespace sph::geometry

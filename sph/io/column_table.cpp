@@ -1,16 +1,16 @@
 #include "sph/io/column_table.h"
 
 #include "sph/core/error.h"
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 
 namespace sph::io {
 
-// One parser for the format: the streaming reader of sph/plot checks every line and the frame
+// One parser for the format: the streaming reader of column_file.h checks every line and the frame
 // layout; this class keeps the rows in memory, split by frame, for the analysis tools.
 ColumnTable::ColumnTable(const std::string& path) : path_(path) {
   std::size_t frames_seen = 0;
-  const plot::ColumnTable t = plot::scan_column_file(
-      path, [&](const plot::ColumnTable& table, const double* values, int) {
+  const io::TableLayout t = io::scan_column_file(
+      path, [&](const io::TableLayout& table, const double* values, int) {
         if (blocks_.empty() || table.frames.size() != frames_seen) {
           frames_seen = table.frames.size();
           TableBlock b;
@@ -22,11 +22,11 @@ ColumnTable::ColumnTable(const std::string& path) : path_(path) {
         }
         blocks_.back().rows.emplace_back(values, values + table.columns.size());
       });
-  for (const plot::Column& c : t.columns) {
+  for (const Column& c : t.columns) {
     names_.push_back(c.name);
     units_.push_back(c.unit);
   }
-  for (const plot::Tag& g : t.tags)
+  for (const io::Tag& g : t.tags)
     comments_.push_back(g.keyword + " " + std::to_string(g.id) + " " + g.label);
   // Frames without rows still count (a run stopped before any particle line is impossible,
   // but a file may be cut by hand).

@@ -3,7 +3,7 @@
 // list-directed READ of one record per line would take them (docs/formats.md).
 #include <string>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 
 namespace sph::io {
 

@@ -8,32 +8,6 @@
 
 namespace sph::io {
 
-bool parse_double(const std::string& s, double& out) {
-  if (s.empty()) return false;
-  // FORTRAN list-directed files may write exponents with D (1.0D-3); accept them.
-  std::string t = s;
-  for (char& c : t)
-    if (c == 'D' || c == 'd') c = 'e';
-  const char* begin = t.c_str();
-  char* end = nullptr;
-  errno = 0;
-  double v = std::strtod(begin, &end);
-  if (end == begin || *end != '\0' || errno == ERANGE) return false;
-  if (!std::isfinite(v)) return false;
-  out = v;
-  return true;
-}
-
-bool parse_long(const std::string& s, long& out) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  long v = std::strtol(s.c_str(), &end, 10);
-  if (*end != '\0' || errno == ERANGE) return false;
-  out = v;
-  return true;
-}
-
 RecordFile::RecordFile(const std::string& path, bool keep_comment_lines) : path_(path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, ""}, "cannot open file for reading");

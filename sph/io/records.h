@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "sph/core/parse_number.h"
+
 #include "sph/core/error.h"
 
 namespace sph::io {
@@ -40,9 +42,5 @@ class RecordFile {
   std::string path_;
   std::vector<Record> records_;
 };
-
-// Strict conversions used by RecordFile and by command-line parsing. Return false on failure.
-bool parse_double(const std::string& s, double& out);
-bool parse_long(const std::string& s, long& out);
 
 }  // namespace sph::io

@@ -4,57 +4,15 @@
 #include <string>
 #include <vector>
 
-#include "sph/core/vec2.h"
-#include "sph/geometry/polygon.h"
-#include "sph/model/parameters.h"
+#include "sph/geometry/scene.h"
 
 namespace sph::io {
 
-struct WallSpec {
-  std::string name;
-  std::vector<Vec2> points;
-  bool closed = false;
-  int layers = 3;
-  int side = 0;                 // +1 left of travel, -1 right, 0 away from the material
-  int pnbf = 3;                 // degree-of-freedom flag of its particles
-  Vec2 velocity;                // prescribed velocity v0 ...
-  double gradient[4] = {0, 0, 0, 0};  // ... plus G x: vx += G[0] x + G[1] y, vy += G[2] x + G[3] y
-  std::string gauge;            // force gauge name, empty = none
-  int line = 0;
-};
-
-struct MaterialSpec {
-  int id = 1;
-  std::string name;
-  geometry::Polygon contour;
-  Vec2 velocity;                // initial velocity
-  // Initial velocity profile added to `velocity` (empty = none); `cantilever X0 L VF C0` is
-  // the first bending mode of a plate clamped at x = X0 (geometry/velocity_profile.h).
-  std::string profile;
-  double profile_args[4] = {0, 0, 0, 0};
-  int line = 0;
-};
-
-struct TrackSpec {
-  std::string label;
-  bool by_id = false;
-  int id = 0;
-  Vec2 at;
-  int line = 0;
-};
-
-struct Scene {
-  std::string path;
-  std::string title;
-  Parameters params;
-  double smoothing_ratio = 0.0;  // h / dx when smoothing_length is not given
-  std::vector<WallSpec> walls;
-  std::vector<MaterialSpec> materials;
-  std::vector<TrackSpec> tracks;
-};
-
-// h / dx when a scene gives neither smoothing_length nor smoothing_ratio (docs/physics.md).
-constexpr double kDefaultSmoothingRatio = 1.2;
+using geometry::MaterialSpec;
+using geometry::Scene;
+using geometry::TrackSpec;
+using geometry::WallSpec;
+using geometry::kDefaultSmoothingRatio;
 
 Scene read_scene(const std::string& path);
 Scene parse_scene(const std::string& name, const std::string& text);

@@ -4,7 +4,7 @@
 // and one particle a line. Only the fields the mode holds are written.
 #include <string>
 
-#include "sph/model/mode.h"
+#include "sph/config/mode.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::io {

@@ -4,7 +4,7 @@
 // stress arrays, a solid scene no pressure solve.
 #include <memory>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/schemes/scheme.h"
 
 namespace sph::model {

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::model {

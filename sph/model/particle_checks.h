@@ -5,7 +5,7 @@
 // box of the boundary particles, when there are walls, is an error.
 #include <string>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::model {

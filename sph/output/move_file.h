@@ -8,7 +8,7 @@
 #include <string>
 
 #include "sph/io/atomic_file.h"
-#include "sph/model/mode.h"
+#include "sph/config/mode.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::output {

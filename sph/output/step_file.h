@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "sph/io/atomic_file.h"
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::output {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "sph/core/vec2.h"
-#include "sph/model/mode.h"
+#include "sph/config/mode.h"
 
 namespace sph {
 

@@ -59,7 +59,7 @@ void shear_rate(const ParticleSet& s, const neighbors::PairList& pl,
   }
 }
 
-schemes::ViscosityLaw bingham_viscosity(const Parameters& p) {
+ViscosityLaw bingham_viscosity(const Parameters& p) {
   const BinghamMaterial mat = bingham_material(p);
   const double dx = p.spacing, beta_max = p.noslip_beta_max;
   const bool coulomb = p.wall_friction > 0;

@@ -13,10 +13,10 @@
 // gamma_dot (eta_max - eta0) <= tau_y, so nothing is divided by a vanishing rate.
 #include <vector>
 
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
-#include "sph/schemes/projection_isph.h"
+#include "sph/physics/viscosity_law.h"
 
 namespace sph::physics {
 
@@ -48,6 +48,6 @@ void shear_rate(const ParticleSet& s, const neighbors::PairList& pairs,
 // from gamma_dot and the pressure at the start of the step; mu = eta0 on boundary particles (a
 // wall does not yield; its viscosity only enters the Morris pair coefficient, where the
 // material's eta' dominates when it is stiff).
-schemes::ViscosityLaw bingham_viscosity(const Parameters& p);
+ViscosityLaw bingham_viscosity(const Parameters& p);
 
 }  // namespace sph::physics

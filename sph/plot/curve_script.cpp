@@ -11,7 +11,7 @@ namespace sph::plot {
 namespace {
 
 // Key values are written as integers; a non-integral one is a malformed file.
-long key_of(const ColumnData& d, std::size_t row, std::size_t key) {
+long key_of(const io::ColumnData& d, std::size_t row, std::size_t key) {
   const double v = d.at(row, key);
   if (std::floor(v) != v)
     throw InputError({d.table.path, 0, d.table.columns[key].name},
@@ -22,7 +22,7 @@ long key_of(const ColumnData& d, std::size_t row, std::size_t key) {
 
 }  // namespace
 
-std::vector<Series> pick_series(const ColumnData& d, std::size_t key, const std::string& tag,
+std::vector<Series> pick_series(const io::ColumnData& d, std::size_t key, const std::string& tag,
                                 const std::string& unnamed_prefix,
                                 const std::vector<long>& wanted) {
   std::vector<long> present;
@@ -31,7 +31,7 @@ std::vector<Series> pick_series(const ColumnData& d, std::size_t key, const std:
     if (std::find(present.begin(), present.end(), k) == present.end()) present.push_back(k);
   }
   auto label_of = [&](long k) {
-    for (const Tag& t : d.table.tags)
+    for (const io::Tag& t : d.table.tags)
       if (t.keyword == tag && t.id == k && !t.label.empty()) return t.label;
     return unnamed_prefix + " " + std::to_string(k);
   };
@@ -52,7 +52,7 @@ std::vector<Series> pick_series(const ColumnData& d, std::size_t key, const std:
     }
     return out;
   }
-  for (const Tag& t : d.table.tags)
+  for (const io::Tag& t : d.table.tags)
     if (t.keyword == tag && std::find(present.begin(), present.end(), t.id) != present.end())
       out.push_back({t.id, label_of(t.id)});
   for (long k : present)
@@ -61,9 +61,9 @@ std::vector<Series> pick_series(const ColumnData& d, std::size_t key, const std:
   return out;
 }
 
-CurvePlot step_plot(const ColumnData& step, const std::string& data_from_outdir,
+CurvePlot step_plot(const io::ColumnData& step, const std::string& data_from_outdir,
                     const std::string& x, const std::string& y, const std::vector<long>& ids) {
-  const ColumnTable& t = step.table;
+  const io::TableLayout& t = step.table;
   CurvePlot p;
   p.data = data_from_outdir;
   p.key = t.require("id");
@@ -79,8 +79,8 @@ CurvePlot step_plot(const ColumnData& step, const std::string& data_from_outdir,
   return p;
 }
 
-CurvePlot force_plot(const ColumnData& force, const std::string& data_from_outdir) {
-  const ColumnTable& t = force.table;
+CurvePlot force_plot(const io::ColumnData& force, const std::string& data_from_outdir) {
+  const io::TableLayout& t = force.table;
   CurvePlot p;
   p.data = data_from_outdir;
   p.key = t.require("gauge");

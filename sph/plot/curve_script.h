@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 
 namespace sph::plot {
 
@@ -20,7 +20,7 @@ struct Series {
 // by '# <tag>' lines first in their order, the others in order of appearance. A non-empty
 // `wanted` keeps those keys in that order; a wanted key absent from the data throws
 // InputError naming the file and the keys present.
-std::vector<Series> pick_series(const ColumnData& d, std::size_t key, const std::string& tag,
+std::vector<Series> pick_series(const io::ColumnData& d, std::size_t key, const std::string& tag,
                                 const std::string& unnamed_prefix,
                                 const std::vector<long>& wanted = {});
 
@@ -40,10 +40,10 @@ struct CurvePlot {
 
 // step-<y>.png (step-<y>-<x>.png when x is not time): column y against column x for each
 // chosen particle. Throws InputError naming the header line for a missing column.
-CurvePlot step_plot(const ColumnData& step, const std::string& data_from_outdir,
+CurvePlot step_plot(const io::ColumnData& step, const std::string& data_from_outdir,
                     const std::string& x, const std::string& y, const std::vector<long>& ids);
 // force.png: fx and fy against time for every gauge.
-CurvePlot force_plot(const ColumnData& force, const std::string& data_from_outdir);
+CurvePlot force_plot(const io::ColumnData& force, const std::string& data_from_outdir);
 
 std::string curve_script(const std::vector<CurvePlot>& plots, const std::string& provenance,
                          int width, int height);

@@ -24,7 +24,7 @@ std::string MoveField::gnuplot_expression() const {
   return ca;
 }
 
-MoveField resolve_field(const ColumnTable& table, const std::string& field) {
+MoveField resolve_field(const io::TableLayout& table, const std::string& field) {
   MoveField f;
   f.name = field;
   if (field == "velocity") {
@@ -67,13 +67,13 @@ double median_spacing(const std::vector<double>& x, const std::vector<double>& y
 namespace {
 
 MoveSummary summarize(const std::string& field,
-                      const std::function<ColumnTable(const RowVisitor&)>& scan) {
+                      const std::function<io::TableLayout(const io::RowVisitor&)>& scan) {
   MoveSummary s;
   bool resolved = false;
   bool any = false;
   std::vector<double> x0, y0;
   std::size_t frame0_material = 0, frame0_boundary = 0;
-  auto visit = [&](const ColumnTable& t, const double* v, int line) {
+  auto visit = [&](const io::TableLayout& t, const double* v, int line) {
     if (!resolved) {
       if (t.frames.empty())
         throw InputError({t.path, line, ""}, "data row before the first '# frame' marker");
@@ -111,7 +111,7 @@ MoveSummary summarize(const std::string& field,
   s.table = scan(visit);
   if (s.table.frames.empty())
     throw InputError({s.table.path, 0, ""}, "no '# frame K step N time T' marker: not a MOVE.MGF");
-  for (const FrameInfo& f : s.table.frames) s.max_particles = std::max(s.max_particles, f.rows);
+  for (const io::FrameInfo& f : s.table.frames) s.max_particles = std::max(s.max_particles, f.rows);
   s.material = frame0_material;
   s.boundary = frame0_boundary;
   s.spacing = median_spacing(x0, y0);
@@ -121,12 +121,12 @@ MoveSummary summarize(const std::string& field,
 }  // namespace
 
 MoveSummary summarize_move(const std::string& path, const std::string& field) {
-  return summarize(field, [&](const RowVisitor& v) { return scan_column_file(path, v); });
+  return summarize(field, [&](const io::RowVisitor& v) { return io::scan_column_file(path, v); });
 }
 
 MoveSummary summarize_move_text(const std::string& name, const std::string& text,
                                 const std::string& field) {
-  return summarize(field, [&](const RowVisitor& v) { return scan_column_text(name, text, v); });
+  return summarize(field, [&](const io::RowVisitor& v) { return io::scan_column_text(name, text, v); });
 }
 
 PlotRanges move_ranges(const MoveSummary& s, double margin) {
@@ -201,7 +201,7 @@ std::string move_script(const MoveSummary& s, const MoveScriptOptions& o) {
   g << "# Time and step of each frame (T[K+1], S[K+1] for frame K)\n"
     << "array T[" << n << "]\narray S[" << n << "]\n";
   for (std::size_t k = 0; k < n; ++k) {
-    const FrameInfo& f = s.table.frames[k];
+    const io::FrameInfo& f = s.table.frames[k];
     g << "T[" << k + 1 << "] = " << gp_number(f.time) << "; S[" << k + 1 << "] = " << f.step
       << (k % 4 == 3 || k + 1 == n ? "\n" : "; ");
   }

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 
 namespace sph::plot {
 
@@ -25,11 +25,11 @@ struct MoveField {
 
 // 'velocity' = sqrt(vx^2 + vy^2), 'pressure' = column p, else any column by name. Throws
 // InputError naming the file's header line when a needed column is missing.
-MoveField resolve_field(const ColumnTable& table, const std::string& field);
+MoveField resolve_field(const io::TableLayout& table, const std::string& field);
 
 // What the script needs to know about a MOVE.MGF, from one pass over it.
 struct MoveSummary {
-  ColumnTable table;
+  io::TableLayout table;
   std::size_t pmat = 0, x = 0, y = 0;  // 0-based columns
   MoveField field;
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;  // every particle of every frame

@@ -8,7 +8,7 @@ bool parse_size(const std::string& s, int& width, int& height) {
   auto x = s.find('x');
   if (x == std::string::npos) return false;
   long w, h;
-  if (!io::parse_long(s.substr(0, x), w) || !io::parse_long(s.substr(x + 1), h)) return false;
+  if (!parse_long(s.substr(0, x), w) || !parse_long(s.substr(x + 1), h)) return false;
   if (w < 16 || h < 16 || w > 20000 || h > 20000) return false;
   width = static_cast<int>(w);
   height = static_cast<int>(h);
@@ -22,7 +22,7 @@ bool parse_id_list(const std::string& s, std::vector<long>& ids) {
     auto comma = s.find(',', start);
     std::string item = s.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     long v;
-    if (!io::parse_long(item, v)) return false;
+    if (!parse_long(item, v)) return false;
     out.push_back(v);
     if (comma == std::string::npos) break;
     start = comma + 1;

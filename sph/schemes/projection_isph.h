@@ -21,20 +21,17 @@
 #include <vector>
 
 #include "sph/kernels/kernels.h"
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
 #include "sph/physics/pressure_poisson.h"
+#include "sph/physics/viscosity_law.h"
 #include "sph/physics/wall_friction_coulomb.h"
 #include "sph/schemes/scheme.h"
 
 namespace sph::schemes {
 
-// Fills mu[i] [Pa s] for every particle from the state at the start of a step (pairs at x^n,
-// summation density rho, pressure p); returns the largest value over material particles.
-using ViscosityLaw = std::function<double(const ParticleSet& s, const neighbors::PairList& pairs,
-                                          const std::vector<double>& rho,
-                                          std::vector<double>& mu)>;
+using physics::ViscosityLaw;
 
 class ProjectionISPH : public Scheme {
  public:

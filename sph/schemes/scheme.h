@@ -1,6 +1,6 @@
 #pragma once
 // A time-stepping scheme orders the terms of one mode (book 3.1: the modules of fc/dlsph).
-// The run driver (model/run) owns the loop, the output and the sub-stepping; a scheme only
+// The run driver (run/run) owns the loop, the output and the sub-stepping; a scheme only
 // advances the particle set by one step of a given size and says how large a step it can take.
 // Dispatch is once per step; the per-pair loops inside are plain functions over arrays.
 #include <string>

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "sph/kernels/kernels.h"
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
 #include "sph/physics/artificial_stress_monaghan2000.h"

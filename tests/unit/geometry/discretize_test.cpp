@@ -1,5 +1,6 @@
 // Scene -> particles for the dam-break scene of data/.
 #include "sph/geometry/discretize.h"
+#include "sph/io/scene_file.h"
 
 #include <gtest/gtest.h>
 

@@ -23,22 +23,22 @@ TEST(Records, CommentsBlankLinesAndLineNumbers) {
 
 TEST(Records, NumbersIncludingFortranExponents) {
   double v = 0;
-  EXPECT_TRUE(sph::io::parse_double("1.0D-3", v));
+  EXPECT_TRUE(sph::parse_double("1.0D-3", v));
   EXPECT_DOUBLE_EQ(v, 1.0e-3);
-  EXPECT_TRUE(sph::io::parse_double("2.5d2", v));
+  EXPECT_TRUE(sph::parse_double("2.5d2", v));
   EXPECT_DOUBLE_EQ(v, 250.0);
-  EXPECT_TRUE(sph::io::parse_double("-7", v));
+  EXPECT_TRUE(sph::parse_double("-7", v));
   EXPECT_DOUBLE_EQ(v, -7.0);
-  EXPECT_TRUE(sph::io::parse_double(".5E+1", v));
+  EXPECT_TRUE(sph::parse_double(".5E+1", v));
   EXPECT_DOUBLE_EQ(v, 5.0);
   for (const char* bad : {"", "nan", "NaN", "inf", "-Infinity", "1e400", "1.0x", "1,5", "--1",
                           "1.0 ", " "})
-    EXPECT_FALSE(sph::io::parse_double(bad, v)) << "'" << bad << "'";
+    EXPECT_FALSE(sph::parse_double(bad, v)) << "'" << bad << "'";
   long n = 0;
-  EXPECT_TRUE(sph::io::parse_long("-42", n));
+  EXPECT_TRUE(sph::parse_long("-42", n));
   EXPECT_EQ(n, -42);
   for (const char* bad : {"", "1.0", "1e3", "12a", "99999999999999999999999"})
-    EXPECT_FALSE(sph::io::parse_long(bad, n)) << "'" << bad << "'";
+    EXPECT_FALSE(sph::parse_long(bad, n)) << "'" << bad << "'";
 }
 
 TEST(Records, FieldErrorsNameFileLineAndField) {

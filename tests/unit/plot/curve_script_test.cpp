@@ -13,7 +13,7 @@ bool has(const std::string& text, const std::string& part) {
 }  // namespace
 
 TEST(CurveScript, SeriesFollowTrackLinesThenAppearance) {
-  auto d = read_column_text("STEP.DAT", plot_fixtures::step_dat());
+  auto d = sph::io::read_column_text("STEP.DAT", plot_fixtures::step_dat());
   auto s = pick_series(d, 2, "track", "particle");
   ASSERT_EQ(s.size(), 3u);
   EXPECT_EQ(s[0].key, 40);
@@ -36,7 +36,7 @@ TEST(CurveScript, SeriesFollowTrackLinesThenAppearance) {
 }
 
 TEST(CurveScript, StepPlotSelectsRowsById) {
-  auto d = read_column_text("STEP.DAT", plot_fixtures::step_dat());
+  auto d = sph::io::read_column_text("STEP.DAT", plot_fixtures::step_dat());
   CurvePlot p = step_plot(d, "../STEP.DAT", "time", "v", {12, 40});
   EXPECT_EQ(p.output, "step-v.png");
   const std::string g = curve_script({p}, "plotstep (geosph test): plotstep", 800, 600);
@@ -58,7 +58,7 @@ TEST(CurveScript, StepPlotSelectsRowsById) {
 }
 
 TEST(CurveScript, ForcePlotHasTwoPanelsPerGauge) {
-  auto f = read_column_text("FORCE.DAT", plot_fixtures::force_dat());
+  auto f = sph::io::read_column_text("FORCE.DAT", plot_fixtures::force_dat());
   CurvePlot p = force_plot(f, "../FORCE.DAT");
   EXPECT_EQ(p.output, "force.png");
   ASSERT_EQ(p.panels.size(), 2u);

@@ -116,8 +116,8 @@ TEST(Render, StepAndForceCurves) {
   write(tmp.path / "FORCE.DAT", plot_fixtures::force_dat());
   const fs::path out = tmp.path / "plots";
   fs::create_directories(out);
-  auto step = read_column_file((tmp.path / "STEP.DAT").string());
-  auto force = read_column_file((tmp.path / "FORCE.DAT").string());
+  auto step = sph::io::read_column_file((tmp.path / "STEP.DAT").string());
+  auto force = sph::io::read_column_file((tmp.path / "FORCE.DAT").string());
   std::vector<CurvePlot> plots{step_plot(step, "../STEP.DAT", "time", "v", {}),
                                force_plot(force, "../FORCE.DAT")};
   write(out / "plotstep.gp", curve_script(plots, "test", 400, 300));

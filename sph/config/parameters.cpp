@@ -1,4 +1,4 @@
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "sph/model/run.h"
+#include "sph/run/run.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +18,7 @@
 #include "sph/output/move_file.h"
 #include "sph/output/step_file.h"
 
-namespace sph::model {
+namespace sph::run {
 
 namespace {
 
@@ -91,19 +91,20 @@ int index_of(const ParticleSet& s, int id) {
 // the smaller set and points the STEP.DAT tracks (track_index) at their particles' new indices.
 void remove_outflow(ParticleSet& s, const std::vector<char>& gone, schemes::Scheme& scheme,
                     output::StepFile& stepf, const std::vector<Track>& tracks,
-                    std::vector<int>& track_index, std::ostream* log, long step, double time) {
+                    std::vector<int>& track_index, std::ostream* log, const std::string& caller,
+                    long step, double time) {
   const int k = s.remove(gone);
   scheme.prepare(s);
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     if (track_index[t] < 0) continue;
     track_index[t] = index_of(s, tracks[t].id);
     if (track_index[t] < 0 && log)
-      *log << "dlsph: step " << step << ": tracked particle " << tracks[t].id << " ("
+      *log << caller << ": step " << step << ": tracked particle " << tracks[t].id << " ("
            << tracks[t].label << ") left the domain; its STEP.DAT rows end\n";
   }
   stepf.reindex(track_index);
   if (log)
-    *log << "dlsph: step " << step << " (t = " << time << " s): " << k
+    *log << caller << ": step " << step << " (t = " << time << " s): " << k
          << " particles left the domain (outflow), " << s.material_count() << " material left\n";
 }
 
@@ -113,7 +114,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
                           const RunOptions& opt) {
   using clock = std::chrono::steady_clock;
   std::ostream* log = opt.log;
-  std::unique_ptr<schemes::Scheme> scheme = build_scheme(p);
+  std::unique_ptr<schemes::Scheme> scheme = model::build_scheme(p);
   scheme->prepare(s);
   int n = s.size();
   RunSummary sum;
@@ -121,7 +122,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   sum.particle_bytes = s.bytes();
 
   if (log) {
-    *log << "dlsph: " << mode_family(p.mode) << "=" << mode_value(p.mode) << " ("
+    *log << opt.caller << ": " << mode_family(p.mode) << "=" << mode_value(p.mode) << " ("
          << mode_name(p.mode) << "), " << n << " particles (" << s.material_count()
          << " material), " << p.steps << " steps of " << p.dt << " s, scheme: " << scheme->name()
          << "\n  terms:";
@@ -144,7 +145,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
     if (found < 0 && !p.outflow)
       throw InputError({"2.dat", 0, "TRACK"}, "no particle with id " + std::to_string(t.id));
     if (found < 0 && log)
-      *log << "dlsph: tracked particle " << t.id << " (" << t.label
+      *log << opt.caller << ": tracked particle " << t.id << " (" << t.label
            << ") has left the domain before this run; STEP.DAT has no rows for it\n";
     track_index.push_back(found);
   }
@@ -190,10 +191,10 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
       }
       if (log && nsub != last_nsub) {
         if (nsub > 1)
-          *log << "dlsph: step " << step + 1 << ": DT " << p.dt << " s exceeds the stable step "
+          *log << opt.caller << ": step " << step + 1 << ": DT " << p.dt << " s exceeds the stable step "
                << bound.dt << " s (" << bound.limit << "): " << nsub << " sub-steps\n";
         else
-          *log << "dlsph: step " << step + 1 << ": back to single steps\n";
+          *log << opt.caller << ": step " << step + 1 << ": back to single steps\n";
       }
       last_nsub = nsub;
       const double h = p.dt / static_cast<double>(nsub);
@@ -234,7 +235,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         sum.outflow_mass += s.m[i];
       }
       if (leaving) {
-        remove_outflow(s, gone, *scheme, stepf, p.tracks, track_index, log, step, time);
+        remove_outflow(s, gone, *scheme, stepf, p.tracks, track_index, log, opt.caller, step, time);
         gone.clear();
         n = s.size();
         sum.outflow_particles += leaving;
@@ -305,4 +306,4 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   return sum;
 }
 
-}  // namespace sph::model
+}  // namespace sph::run

@@ -16,7 +16,7 @@
 
 #include "sph/core/error.h"
 
-namespace sph::plot {
+namespace sph::io {
 
 struct Column {
   std::string name;  // 'x'
@@ -39,7 +39,7 @@ struct FrameInfo {
   std::size_t rows = 0;   // data rows in the frame
 };
 
-class ColumnTable {
+class TableLayout {
  public:
   std::string path;
   std::string provenance;  // text of line 1 after '#', trimmed; empty if line 1 is not a comment
@@ -61,18 +61,18 @@ class ColumnTable {
 
 // Called once per data row in file order; `values` has table.columns.size() entries and the
 // current frame, if the file has frames, is table.frames.back().
-using RowVisitor = std::function<void(const ColumnTable& table, const double* values, int line)>;
+using RowVisitor = std::function<void(const TableLayout& table, const double* values, int line)>;
 
 // Throws InputError with file, line and field for every malformed line.
-ColumnTable scan_column_file(const std::string& path, const RowVisitor& visit = {});
-ColumnTable scan_column_stream(std::istream& in, const std::string& name,
+TableLayout scan_column_file(const std::string& path, const RowVisitor& visit = {});
+TableLayout scan_column_stream(std::istream& in, const std::string& name,
                                const RowVisitor& visit = {});
-ColumnTable scan_column_text(const std::string& name, const std::string& text,
+TableLayout scan_column_text(const std::string& name, const std::string& text,
                              const RowVisitor& visit = {});
 
 // The whole table in memory, row-major; for small files (STEP.DAT, FORCE.DAT) and tests.
 struct ColumnData {
-  ColumnTable table;
+  TableLayout table;
   std::vector<double> values;
   std::size_t width() const { return table.columns.size(); }
   double at(std::size_t row, std::size_t column) const { return values[row * width() + column]; }
@@ -80,4 +80,4 @@ struct ColumnData {
 ColumnData read_column_file(const std::string& path);
 ColumnData read_column_text(const std::string& name, const std::string& text);
 
-}  // namespace sph::plot
+}  // namespace sph::io

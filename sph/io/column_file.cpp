@@ -1,11 +1,11 @@
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 
 #include <fstream>
 #include <sstream>
 
 #include "sph/io/records.h"
 
-namespace sph::plot {
+namespace sph::io {
 
 namespace {
 
@@ -53,7 +53,7 @@ class Parser {
     data(split(body));
   }
 
-  ColumnTable finish() {
+  TableLayout finish() {
     if (t_.header_line == 0) fail(0, "", "no '# columns:' header line");
     if (!t_.frames.empty()) check_frame_not_empty();
     if (t_.rows == 0) fail(0, "", "no data rows");
@@ -106,7 +106,7 @@ class Parser {
 
   long integer(const std::string& s, const std::string& field) const {
     long v;
-    if (!io::parse_long(s, v)) fail(line_, field, "'" + s + "' is not an integer");
+    if (!parse_long(s, v)) fail(line_, field, "'" + s + "' is not an integer");
     return v;
   }
 
@@ -117,7 +117,7 @@ class Parser {
     f.line = line_;
     f.number = integer(tok[1], "frame");
     f.step = integer(tok[3], "step");
-    if (!io::parse_double(tok[5], f.time))
+    if (!parse_double(tok[5], f.time))
       fail(line_, "time", "'" + tok[5] + "' is not a finite number");
     const long expected = static_cast<long>(t_.frames.size());
     if (f.number != expected)
@@ -173,7 +173,7 @@ class Parser {
     }
     values_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
-      if (!io::parse_double(tok[i], values_[i]))
+      if (!parse_double(tok[i], values_[i]))
         fail(line_, t_.columns[i].name, "'" + tok[i] + "' is not a finite number");
     ++t_.rows;
     if (!t_.frames.empty()) ++t_.frames.back().rows;
@@ -181,7 +181,7 @@ class Parser {
   }
 
   const RowVisitor& visit_;
-  ColumnTable t_;
+  TableLayout t_;
   std::vector<double> values_;
   int line_ = 0;
   int blank_run_ = 0;
@@ -190,20 +190,20 @@ class Parser {
 
 }  // namespace
 
-int ColumnTable::find(const std::string& name) const {
+int TableLayout::find(const std::string& name) const {
   for (std::size_t i = 0; i < columns.size(); ++i)
     if (columns[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
-std::size_t ColumnTable::require(const std::string& name) const {
+std::size_t TableLayout::require(const std::string& name) const {
   int i = find(name);
   if (i < 0)
     throw InputError({path, header_line, name}, "no such column (columns: " + column_list() + ")");
   return static_cast<std::size_t>(i);
 }
 
-std::string ColumnTable::column_list() const {
+std::string TableLayout::column_list() const {
   std::string s;
   for (const Column& c : columns) {
     if (!s.empty()) s += ' ';
@@ -213,12 +213,12 @@ std::string ColumnTable::column_list() const {
   return s;
 }
 
-std::string ColumnTable::label(std::size_t column) const {
+std::string TableLayout::label(std::size_t column) const {
   const Column& c = columns.at(column);
   return c.unit.empty() ? c.name : c.name + " [" + c.unit + "]";
 }
 
-ColumnTable scan_column_stream(std::istream& in, const std::string& name, const RowVisitor& visit) {
+TableLayout scan_column_stream(std::istream& in, const std::string& name, const RowVisitor& visit) {
   Parser p(name, visit);
   std::string text;
   int number = 0;
@@ -227,13 +227,13 @@ ColumnTable scan_column_stream(std::istream& in, const std::string& name, const 
   return p.finish();
 }
 
-ColumnTable scan_column_file(const std::string& path, const RowVisitor& visit) {
+TableLayout scan_column_file(const std::string& path, const RowVisitor& visit) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, ""}, "cannot open file for reading");
   return scan_column_stream(in, path, visit);
 }
 
-ColumnTable scan_column_text(const std::string& name, const std::string& text,
+TableLayout scan_column_text(const std::string& name, const std::string& text,
                              const RowVisitor& visit) {
   std::istringstream in(text);
   return scan_column_stream(in, name, visit);
@@ -241,7 +241,7 @@ ColumnTable scan_column_text(const std::string& name, const std::string& text,
 
 namespace {
 RowVisitor collector(std::vector<double>& values) {
-  return [&values](const ColumnTable& t, const double* v, int) {
+  return [&values](const TableLayout& t, const double* v, int) {
     values.insert(values.end(), v, v + t.columns.size());
   };
 }
@@ -259,4 +259,4 @@ ColumnData read_column_text(const std::string& name, const std::string& text) {
   return d;
 }
 
-}  // namespace sph::plot
+}  // namespace sph::io

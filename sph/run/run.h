@@ -1,5 +1,5 @@
 #pragma once
-// The time loop of dlsph (book 3.1, dlsph.exe): asks the scheme for its stable step, sub-steps
+// The time loop (book 3.1, dlsph.exe): asks the scheme for its stable step, sub-steps
 // when the 2.dat step is too large (or stops with the reason when SUBSTEP = 0), checks every
 // step for non-finite values and particles leaving the domain, writes MOVE.MGF, STEP.DAT and
 // FORCE.DAT (only when the scene has gauges) every NOUT steps, a progress line every NSCREEN
@@ -8,12 +8,13 @@
 #include <string>
 
 #include "sph/io/state_file.h"
-#include "sph/model/parameters.h"
+#include "sph/config/parameters.h"
 #include "sph/particles/particle_set.h"
 
-namespace sph::model {
+namespace sph::run {
 
 struct RunOptions {
+  std::string caller = "dlsph";   // the tool that runs the loop, for its messages
   std::string dir = ".";          // where outputs go
   std::string provenance;
   std::ostream* log = nullptr;    // progress and summary (stderr); null = silent
@@ -41,4 +42,4 @@ struct RunSummary {
 RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHeader& start,
                           const RunOptions& options);
 
-}  // namespace sph::model
+}  // namespace sph::run

@@ -1,13 +1,13 @@
-#include "sph/plot/column_file.h"
+#include "sph/io/column_file.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
 using sph::InputError;
-using sph::plot::ColumnTable;
-using sph::plot::read_column_text;
-using sph::plot::scan_column_text;
+using sph::io::TableLayout;
+using sph::io::read_column_text;
+using sph::io::scan_column_text;
 
 namespace {
 
@@ -37,7 +37,7 @@ std::string error_of(const std::string& text) {
 
 TEST(ColumnFile, ReadsNamesUnitsFramesAndRows) {
   auto d = read_column_text("MOVE.MGF", kMove);
-  const ColumnTable& t = d.table;
+  const TableLayout& t = d.table;
   EXPECT_EQ(t.provenance, "dlsph (geosph 0.1.0): dlsph scene.txt");
   EXPECT_EQ(t.header_line, 2);
   ASSERT_EQ(t.columns.size(), 9u);
@@ -62,7 +62,7 @@ TEST(ColumnFile, ReadsNamesUnitsFramesAndRows) {
 TEST(ColumnFile, VisitorSeesEveryRowWithItsFrame) {
   std::vector<long> frame_of_row;
   std::vector<int> lines;
-  scan_column_text("MOVE.MGF", kMove, [&](const ColumnTable& t, const double*, int line) {
+  scan_column_text("MOVE.MGF", kMove, [&](const TableLayout& t, const double*, int line) {
     frame_of_row.push_back(t.frames.back().number);
     lines.push_back(line);
   });
@@ -173,5 +173,5 @@ TEST(ColumnFile, MalformedTagIsReported) {
 }
 
 TEST(ColumnFile, MissingFileIsReported) {
-  EXPECT_THROW(sph::plot::scan_column_file("/nonexistent/MOVE.MGF"), InputError);
+  EXPECT_THROW(sph::io::scan_column_file("/nonexistent/MOVE.MGF"), InputError);
 }

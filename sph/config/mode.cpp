@@ -1,4 +1,4 @@
-#include "sph/model/mode.h"
+#include "sph/config/mode.h"
 
 namespace sph {
 
