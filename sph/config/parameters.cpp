@@ -11,6 +11,7 @@ namespace {
 constexpr unsigned kAll = ~0u;
 const unsigned kHydro = mode_bit(Mode::Water) | mode_bit(Mode::Bingham);
 const unsigned kBingham = mode_bit(Mode::Bingham);
+const unsigned kWater = mode_bit(Mode::Water);
 const unsigned kEP =
     mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::CamClay);
 const unsigned kDP = mode_bit(Mode::DruckerPrager);
@@ -58,6 +59,16 @@ std::vector<ParameterField> make_table() {
        kHydro, false, REAL(shifting)},
       {"PPEALPHA", "ppe_alpha", "-", "weight of the density-invariant source (1 with PPEDIV 0: book)",
        FieldKind::Real, kHydro, false, REAL(ppe_alpha)},
+      {"SCHEME", "scheme", "-", "water scheme: projection (book 2.3.4) or weakly-compressible (eq. 6.2)",
+       FieldKind::Text, kWater, false, TEXT(scheme)},
+      {"C0", "sound_speed", "m/s", "weakly compressible: sound speed c0, 0 = 10 sqrt(2 g H) of the column",
+       FieldKind::Real, kWater, false, REAL(sound_speed)},
+      {"GAMMA", "tait_gamma", "-", "weakly compressible: exponent of the Tait equation (6.2)",
+       FieldKind::Real, kWater, false, REAL(tait_gamma)},
+      {"DELTA", "density_diffusion", "-", "weakly compressible: delta-SPH density diffusion (Molteni 2009), 0 = off",
+       FieldKind::Real, kWater, false, REAL(density_diffusion)},
+      {"ALPHA", "artificial_viscosity", "-", "weakly compressible: Monaghan artificial viscosity alpha, 0 = off",
+       FieldKind::Real, kWater, false, REAL(artificial_viscosity)},
       {"COHESION", "cohesion", "Pa", "cohesion c", FieldKind::Real, kFriction, false,
        REAL(cohesion)},
       {"PHI", "friction_angle", "deg", "internal friction angle", FieldKind::Real, kFriction,
@@ -137,6 +148,15 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.ppe_alpha >= 0 && p.ppe_alpha <= 1, "PPEALPHA", "must lie in [0, 1]");
     need(p.shifting >= 0 && p.shifting <= 20, "SHIFT", "must lie in [0, 20]");
     need(p.ppe_divergence == 1 || p.ppe_alpha > 0, "PPEALPHA", "must be positive when PPEDIV is 0");
+  }
+  if (p.mode == Mode::Water) {
+    need(p.scheme == "projection" || p.scheme == "weakly-compressible", "SCHEME",
+         "unknown scheme '" + p.scheme + "' (known: projection, weakly-compressible)");
+    need(p.sound_speed >= 0, "C0", "must not be negative (0: from the column height)");
+    need(p.tait_gamma >= 1 && p.tait_gamma <= 10, "GAMMA", "must lie in [1, 10]");
+    need(p.density_diffusion >= 0 && p.density_diffusion <= 1, "DELTA", "must lie in [0, 1]");
+    need(p.artificial_viscosity >= 0 && p.artificial_viscosity <= 1, "ALPHA",
+         "must lie in [0, 1]");
   }
   if (p.mode == Mode::Bingham || p.mode == Mode::DruckerPrager) {
     need(p.cohesion >= 0, "COHESION", "must not be negative");

@@ -45,6 +45,14 @@ struct Parameters {
   double shifting = 0.0;            // A of the particle shifting of Lind et al. 2012 (0: off)
   double ppe_alpha = 0.02;          // weight of the density-invariant term
 
+  // Water (NNB = 1): the scheme, and the weakly compressible one's constants (eq. 6.2)
+  std::string scheme = "projection";  // or "weakly-compressible"
+  double sound_speed = 0.0;         // c0 [m/s]; 0: 10 sqrt(2 |g| H), H the column height
+  double tait_gamma = 7.0;          // gamma of eq. 6.2 (Monaghan 1994)
+  double density_diffusion = 0.1;   // delta of Molteni and Colagrossi (2009); 0: off
+  double artificial_viscosity = 0.0;  // alpha of Monaghan's viscosity (2.60-2.64); 0: off
+  bool weakly_compressible() const { return mode == Mode::Water && scheme == "weakly-compressible"; }
+
   // Bingham (NNB = 2), eqs. 4.6-4.10
   double cohesion = 0.0;            // c [Pa]
   double friction_angle = 0.0;      // phi [deg]

@@ -7,6 +7,7 @@
 #include "sph/physics/bingham_uzuoka1998.h"
 #include "sph/schemes/projection_isph.h"
 #include "sph/schemes/solid_explicit.h"
+#include "sph/schemes/weakly_compressible.h"
 
 namespace sph::model {
 
@@ -16,6 +17,7 @@ std::unique_ptr<schemes::Scheme> build_scheme(const Parameters& p) {
     throw InputError({"2.dat", 0, "KERNEL"}, "unknown kernel '" + p.kernel + "'");
   switch (p.mode) {
     case Mode::Water:
+      if (p.weakly_compressible()) return std::make_unique<schemes::WeaklyCompressible>(p, kernel);
       return std::make_unique<schemes::ProjectionISPH>(
           p, kernel, schemes::newtonian_viscosity(p.viscosity), "Newtonian");
     case Mode::Bingham:

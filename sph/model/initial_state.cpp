@@ -8,6 +8,7 @@
 #include "sph/neighbors/cell_search.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/physics/density_summation.h"
+#include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/free_surface.h"
 
 namespace sph::model {
@@ -69,6 +70,15 @@ InitialReport initial_state(ParticleSet& s, const Parameters& p) {
     for (int i = 0; i < n; ++i) {
       s.p[i] = s.is_boundary(i) || s.free_surface[i] ? 0.0 : p.density * gmag * depth[i];
       rep.max_pressure = std::max(rep.max_pressure, s.p[i]);
+    }
+    // The weakly compressible scheme integrates the density (2.55) and reads the pressure off
+    // it (6.2): its initial density is the one of the hydrostatic pressure, not the summation
+    // (which is low next to a free surface only because the support is truncated).
+    if (p.weakly_compressible()) {
+      physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};
+      if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed(s, p.gravity());
+      for (int i = 0; i < n; ++i)
+        s.rho[i] = s.is_boundary(i) ? p.density : physics::tait_density(eos, s.p[i]);
     }
   } else {
     StressFields& st = s.stress;

@@ -14,6 +14,7 @@ perturbed() {  # NAME KEY=VALUE: the diff of the perturbed run must find values 
 }
 "$S/tests/pipeline/reference.sh" check "$B" "$S" shear-mcc >/dev/null || fail "shear-mcc does not match unperturbed"
 perturbed dambreak viscosity=1.717e-3             # water: the viscous term (Table 4.1: 1.7e-3)
+perturbed dambreak-wc density_diffusion=0.101      # weakly compressible: delta-SPH (0.1)
 perturbed slump-4 cohesion=505                    # Bingham: the yield stress of eq. 4.8 (500 Pa)
 perturbed sliding-block wall_friction=20.2        # Coulomb walls: delta (20 deg)
 perturbed shear-elastic young=1.01e5              # elastic: E of eq. 2.57 (100 kPa)

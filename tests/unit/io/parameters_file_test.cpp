@@ -52,6 +52,11 @@ sph::Parameters distinct(sph::Mode mode) {
   p.continuity = 2;
   p.substep = 0;
   p.outflow = 1;
+  p.scheme = "weakly-compressible";
+  p.sound_speed = 31.25;
+  p.tait_gamma = 6.5;
+  p.density_diffusion = 0.125;
+  p.artificial_viscosity = 0.015;
   p.dilatancy_angle = 5.0;
   p.tension_cutoff = 10.0;
   p.mcc_lambda = 0.25;

@@ -1,0 +1,66 @@
+#pragma once
+// The weakly compressible scheme for water (NNB = 1, SCHEME weakly-compressible), the fluid
+// phase of book ch. 6 (6.1.4): the pressure follows the density through the Tait equation of
+// state (6.2) instead of a pressure Poisson solve, and the step is explicit, velocity Verlet
+// (kick-drift-kick, eqs. 2.121-2.124, as the solid scheme):
+//   v^{n+1/2} = v^n + dt/2 a^n
+//   x^{n+1}   = x^n + dt v^{n+1/2}
+//   rho^{n+1} = rho^n + dt [continuity (2.55) + delta-SPH diffusion (Molteni and Colagrossi
+//               2009)] at x^{n+1} with v^{n+1/2}
+//   p = Tait(rho^{n+1}) (6.2); the walls' p and rho by Adami et al. (2012)
+//   a^{n+1}   = pressure gradient (2.22) + Morris viscosity (2.117-2.120)
+//               + Monaghan artificial viscosity (2.60-2.64, when ALPHA > 0) + g
+//   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
+// The step is bounded by the sound speed c0 (0.4 h / (c0 + |v|), eq. 2.108); the run loop
+// sub-steps when the scene's DT is larger. There is no pressure solve and no stress field.
+#include <vector>
+
+#include "sph/config/parameters.h"
+#include "sph/kernels/kernels.h"
+#include "sph/neighbors/pair_list.h"
+#include "sph/neighbors/verlet_list.h"
+#include "sph/physics/artificial_viscosity_monaghan.h"
+#include "sph/physics/density_diffusion_molteni2009.h"
+#include "sph/physics/equation_of_state_tait.h"
+#include "sph/schemes/scheme.h"
+
+namespace sph::schemes {
+
+class WeaklyCompressible : public Scheme {
+ public:
+  WeaklyCompressible(const Parameters& p, const kernels::Kernel2& kernel);
+  std::string name() const override {
+    return "weakly compressible, Tait (6.2), velocity Verlet (2.121-2.124)";
+  }
+  std::vector<std::string> terms() const override;
+  void prepare(ParticleSet& s) override;
+  StepBound stable_step(const ParticleSet& s) const override;
+  void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) override;
+  const std::vector<Vec2>& gauge_forces() const override { return gauge_force_; }
+
+  double sound_speed() const { return eos_.c0; }
+
+ private:
+  void build_pairs(const ParticleSet& s);
+  // The density rate of the present configuration and velocities (continuity + diffusion).
+  void density_rate(const ParticleSet& s);
+  // Pressure (6.2), wall state and accelerations of the present configuration.
+  void accelerations(ParticleSet& s, StepReport* report);
+
+  Parameters p_;
+  kernels::Kernel2 kernel_;
+  double h_, dx_;
+  Vec2 g_;
+  physics::TaitEOS eos_;
+  physics::DensityDiffusion diffusion_;
+  physics::MonaghanViscosity av_;
+  neighbors::VerletList verlet_;
+  neighbors::PairList pairs_;
+  std::vector<char> active_;
+  std::vector<Vec2> acc_;
+  std::vector<double> drho_, mu_, c_;
+  std::vector<Vec2> gauge_force_;
+  double max_acc_ = 0.0;
+};
+
+}  // namespace sph::schemes
