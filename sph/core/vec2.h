@@ -1,11 +1,13 @@
 #pragma once
-// A plain 2D vector value. The solver is two-dimensional (plane strain / plane flow), as are
-// all the book's scenes; kernels are templated on dimension separately (kernels/).
+// A plain 2D vector value: positions, velocities and forces of the 2D (plane strain / plane
+// flow) solver. Its 3D sibling is Vec3 (vec3.h); code written for either dimension takes the
+// vector type as a template parameter and reads kDim and operator[] (vec.h).
 #include <cmath>
 
 namespace sph {
 
 struct Vec2 {
+  static constexpr int kDim = 2;
   double x = 0.0;
   double y = 0.0;
 
@@ -20,6 +22,7 @@ struct Vec2 {
   Vec2& operator+=(const Vec2& o) { x += o.x; y += o.y; return *this; }
   Vec2& operator-=(const Vec2& o) { x -= o.x; y -= o.y; return *this; }
   Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
+  constexpr double operator[](int k) const { return k == 0 ? x : y; }
 };
 
 constexpr Vec2 operator*(double s, const Vec2& v) { return {s * v.x, s * v.y}; }

@@ -177,18 +177,29 @@ class Exponential {
   double norm_;
 };
 
-// The 2D kernel chosen for a run; dispatch happens once per pair-list build, never per pair.
-using Kernel2 = std::variant<BSpline<2>, CubicSpline<2>, Gauss<2>, SuperGauss<2>, Exponential<2>>;
+// The kernel chosen for a run of dimension D; dispatch happens once per pair-list build, never
+// per pair.
+template <int D>
+using Kernel = std::variant<BSpline<D>, CubicSpline<D>, Gauss<D>, SuperGauss<D>, Exponential<D>>;
+using Kernel2 = Kernel<2>;
+using Kernel3 = Kernel<3>;
 
 // Makes a kernel from its name (bspline, cubic, gauss, supergauss, exponential);
 // returns false for an unknown name.
 bool make_kernel(const std::string& name, double h, Kernel2& out);
+bool make_kernel(const std::string& name, double h, Kernel3& out);
 const char* kernel_names();  // "bspline, cubic, gauss, supergauss, exponential"
 
 inline double support_of(const Kernel2& k) {
   return std::visit([](const auto& kk) { return kk.support(); }, k);
 }
+inline double support_of(const Kernel3& k) {
+  return std::visit([](const auto& kk) { return kk.support(); }, k);
+}
 inline double h_of(const Kernel2& k) {
+  return std::visit([](const auto& kk) { return kk.h(); }, k);
+}
+inline double h_of(const Kernel3& k) {
   return std::visit([](const auto& kk) { return kk.h(); }, k);
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -11,12 +13,6 @@
 #include "sph/neighbors/parallel_threshold.h"
 
 namespace sph::neighbors {
-
-namespace {
-constexpr std::int64_t kRow = std::int64_t(1) << 31;
-
-inline std::int64_t cell_key(std::int64_t cx, std::int64_t cy) { return cy * kRow + cx; }
-}  // namespace
 
 namespace {
 
@@ -80,7 +76,9 @@ void fill_rows(int n, Visit&& visit, Bound&& bound, NeighborRows& out) {
 
 }  // namespace
 
-void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
+template <class V>
+void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
+  constexpr int D = V::kDim;
   const int n = static_cast<int>(x.size());
   out.offset.assign(n + 1, 0);
   if (n == 0) {
@@ -88,26 +86,35 @@ void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
     return;
   }
 
-  double xmin = x[0].x, ymin = x[0].y, xmax = x[0].x, ymax = x[0].y;
-  for (const Vec2& p : x) {
-    xmin = std::min(xmin, p.x);
-    ymin = std::min(ymin, p.y);
-    xmax = std::max(xmax, p.x);
-    ymax = std::max(ymax, p.y);
-  }
+  double lo[D], hi[D];
+  for (int d = 0; d < D; ++d) lo[d] = hi[d] = x[0][d];
+  for (const V& p : x)
+    for (int d = 0; d < D; ++d) {
+      lo[d] = std::min(lo[d], p[d]);
+      hi[d] = std::max(hi[d], p[d]);
+    }
   const double inv = 1.0 / radius;
   const double r2 = radius * radius;
-  const double ncx_d = std::floor((xmax - xmin) * inv) + 1.0;
-  const double ncy_d = std::floor((ymax - ymin) * inv) + 1.0;
+  double nc_d[D], cells_d = 1.0;
+  for (int d = 0; d < D; ++d) {
+    nc_d[d] = std::floor((hi[d] - lo[d]) * inv) + 1.0;
+    cells_d *= nc_d[d];
+  }
 
-  if (ncx_d * ncy_d <= std::max(4.0 * n, 4096.0)) {
-    // Compact scene: a dense grid of cells filled by a counting sort, O(N).
-    const int ncx = static_cast<int>(ncx_d), ncy = static_cast<int>(ncy_d);
-    std::vector<int> cell(n), start(static_cast<std::size_t>(ncx) * ncy + 1, 0), order(n);
+  if (cells_d <= std::max(4.0 * n, 4096.0)) {
+    // Compact scene: a dense grid of cells filled by a counting sort, O(N). Cell c of
+    // coordinates (c_0, .., c_{D-1}) is c_0 + nc_0 (c_1 + nc_1 c_2): a run of cells along x is
+    // contiguous, so each row of the 3^(D-1) neighbour rows is one range of `order`.
+    int nc[D];
+    for (int d = 0; d < D; ++d) nc[d] = static_cast<int>(nc_d[d]);
+    std::size_t ncells = 1;
+    for (int d = 0; d < D; ++d) ncells *= static_cast<std::size_t>(nc[d]);
+    std::vector<int> cell(n), start(ncells + 1, 0), order(n);
     for (int i = 0; i < n; ++i) {
-      const int cx = std::min(ncx - 1, static_cast<int>((x[i].x - xmin) * inv));
-      const int cy = std::min(ncy - 1, static_cast<int>((x[i].y - ymin) * inv));
-      cell[i] = cy * ncx + cx;
+      int c = 0;
+      for (int d = D - 1; d >= 0; --d)
+        c = c * nc[d] + std::min(nc[d] - 1, static_cast<int>((x[i][d] - lo[d]) * inv));
+      cell[i] = c;
       ++start[cell[i] + 1];
     }
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
@@ -116,24 +123,38 @@ void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
       for (int i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
     }
     // Positions in cell order, so that the scan of a cell reads contiguous memory.
-    std::vector<Vec2> xs(n);
+    std::vector<V> xs(n);
     for (int k = 0; k < n; ++k) xs[k] = x[order[k]];
+    // Calls row(c0, c1) for the x-ranges [c0, c1] of cells next to the cell of particle i.
+    auto rows_of = [&](int i, auto&& row) {
+      const int cx = cell[i] % nc[0];
+      const int rest = cell[i] / nc[0];
+      const int x0 = std::max(0, cx - 1), x1 = std::min(nc[0] - 1, cx + 1);
+      if constexpr (D == 2) {
+        const int cy = rest;
+        for (int yy = std::max(0, cy - 1); yy <= std::min(nc[1] - 1, cy + 1); ++yy)
+          row(yy * nc[0] + x0, yy * nc[0] + x1);
+      } else {
+        const int cy = rest % nc[1], cz = rest / nc[1];
+        for (int zz = std::max(0, cz - 1); zz <= std::min(nc[2] - 1, cz + 1); ++zz)
+          for (int yy = std::max(0, cy - 1); yy <= std::min(nc[1] - 1, cy + 1); ++yy) {
+            const int base = (zz * nc[1] + yy) * nc[0];
+            row(base + x0, base + x1);
+          }
+      }
+    };
     auto visit = [&](int i, auto&& emit) {
-      const int cx = cell[i] % ncx, cy = cell[i] / ncx;
-      const Vec2 xi = x[i];
-      for (int yy = std::max(0, cy - 1); yy <= std::min(ncy - 1, cy + 1); ++yy) {
-        const int c0 = yy * ncx + std::max(0, cx - 1), c1 = yy * ncx + std::min(ncx - 1, cx + 1);
+      const V xi = x[i];
+      rows_of(i, [&](int c0, int c1) {
         for (int k = start[c0]; k < start[c1 + 1]; ++k) {
           const int j = order[k];
           if (j != i && norm2(xi - xs[k]) < r2) emit(j);
         }
-      }
+      });
     };
     auto bound = [&](int i) {
-      const int cx = cell[i] % ncx, cy = cell[i] / ncx;
       int b = 0;
-      for (int yy = std::max(0, cy - 1); yy <= std::min(ncy - 1, cy + 1); ++yy)
-        b += start[yy * ncx + std::min(ncx - 1, cx + 1) + 1] - start[yy * ncx + std::max(0, cx - 1)];
+      rows_of(i, [&](int c0, int c1) { b += start[c1 + 1] - start[c0]; });
       return b;
     };
     fill_rows(n, visit, bound, out);
@@ -141,12 +162,24 @@ void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
   }
 
   // Sparse scene (a few particles over a huge area): a sorted list of occupied cells, so
-  // memory follows the particles rather than the domain.
-  std::vector<std::int64_t> cx(n), cy(n), key(n);
+  // memory follows the particles rather than the domain. Keys pack the cell coordinates,
+  // 31 bits each in 2D, 21 in 3D.
+  constexpr int bits = D == 2 ? 31 : 21;
+  constexpr std::int64_t row = std::int64_t(1) << bits;
+  for (int d = 0; d < D; ++d)
+    if (nc_d[d] + 2 >= double(row))
+      throw std::length_error("cell search: the particles span more than 2^" +
+                              std::to_string(bits) + " cells of the kernel support along an axis");
+  std::vector<std::int64_t> cc(static_cast<std::size_t>(n) * D), key(n);
+  auto pack = [&](const std::int64_t* c) {
+    std::int64_t k = 0;
+    for (int d = D - 1; d >= 0; --d) k = k * row + c[d];
+    return k;
+  };
   for (int i = 0; i < n; ++i) {
-    cx[i] = static_cast<std::int64_t>(std::floor((x[i].x - xmin) * inv));
-    cy[i] = static_cast<std::int64_t>(std::floor((x[i].y - ymin) * inv));
-    key[i] = cell_key(cx[i], cy[i]);
+    for (int d = 0; d < D; ++d)
+      cc[std::size_t(i) * D + d] = static_cast<std::int64_t>(std::floor((x[i][d] - lo[d]) * inv)) + 1;
+    key[i] = pack(&cc[std::size_t(i) * D]);
   }
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
@@ -155,22 +188,46 @@ void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
   });
   std::vector<std::int64_t> sorted_key(n);
   for (int k = 0; k < n; ++k) sorted_key[k] = key[order[k]];
+  auto scan = [&](int i, const std::int64_t* c, auto&& emit) {
+    // The x-range of cells c - 1 .. c + 1 along x at the other coordinates of c.
+    std::int64_t a[D], b[D];
+    for (int d = 0; d < D; ++d) a[d] = b[d] = c[d];
+    a[0] -= 1;
+    b[0] += 1;
+    const std::int64_t lo_key = pack(a), hi_key = pack(b);
+    auto first = std::lower_bound(sorted_key.begin(), sorted_key.end(), lo_key);
+    for (auto it = first; it != sorted_key.end() && *it <= hi_key; ++it) {
+      const int j = order[it - sorted_key.begin()];
+      if (j == i) continue;
+      if (norm2(x[i] - x[j]) < r2) emit(j);
+    }
+  };
   auto visit = [&](int i, auto&& emit) {
-    for (std::int64_t dy = -1; dy <= 1; ++dy) {
-      const std::int64_t lo = cell_key(cx[i] - 1, cy[i] + dy);
-      const std::int64_t hi = cell_key(cx[i] + 1, cy[i] + dy);
-      auto first = std::lower_bound(sorted_key.begin(), sorted_key.end(), lo);
-      for (auto it = first; it != sorted_key.end() && *it <= hi; ++it) {
-        const int j = order[it - sorted_key.begin()];
-        if (j == i) continue;
-        if (norm2(x[i] - x[j]) < r2) emit(j);
+    const std::int64_t* ci = &cc[std::size_t(i) * D];
+    std::int64_t c[D];
+    for (int d = 0; d < D; ++d) c[d] = ci[d];
+    if constexpr (D == 2) {
+      for (std::int64_t dy = -1; dy <= 1; ++dy) {
+        c[1] = ci[1] + dy;
+        scan(i, c, emit);
       }
+    } else {
+      for (std::int64_t dz = -1; dz <= 1; ++dz)
+        for (std::int64_t dy = -1; dy <= 1; ++dy) {
+          c[1] = ci[1] + dy;
+          c[2] = ci[2] + dz;
+          scan(i, c, emit);
+        }
     }
   };
   fill_rows(n, visit, [](int) { return -1; }, out);
 }
 
-void brute_force_search(const std::vector<Vec2>& x, double radius, NeighborRows& out) {
+template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out);
+template void cell_search(const std::vector<Vec3>& x, double radius, NeighborRows& out);
+
+template <class V>
+void brute_force_search(const std::vector<V>& x, double radius, NeighborRows& out) {
   const int n = static_cast<int>(x.size());
   out.offset.assign(n + 1, 0);
   out.index.clear();
@@ -181,5 +238,8 @@ void brute_force_search(const std::vector<Vec2>& x, double radius, NeighborRows&
     out.offset[i + 1] = static_cast<int>(out.index.size());
   }
 }
+
+template void brute_force_search(const std::vector<Vec2>& x, double radius, NeighborRows& out);
+template void brute_force_search(const std::vector<Vec3>& x, double radius, NeighborRows& out);
 
 }  // namespace sph::neighbors

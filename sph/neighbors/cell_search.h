@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 
 namespace sph::neighbors {
 
@@ -16,9 +16,11 @@ struct NeighborRows {
   int count(int i) const { return offset[i + 1] - offset[i]; }
 };
 
-// All j != i with |x_i - x_j| < radius, by linked cells of side `radius`.
-void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out);
+// All j != i with |x_i - x_j| < radius, by linked cells of side `radius`; V is Vec2 or Vec3.
+template <class V>
+void cell_search(const std::vector<V>& x, double radius, NeighborRows& out);
 // The same by testing every pair: the reference the tests compare against.
-void brute_force_search(const std::vector<Vec2>& x, double radius, NeighborRows& out);
+template <class V>
+void brute_force_search(const std::vector<V>& x, double radius, NeighborRows& out);
 
 }  // namespace sph::neighbors

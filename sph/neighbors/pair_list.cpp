@@ -14,9 +14,9 @@ namespace {
 
 // One pass over the candidates into arrays sized for all of them (their capacity survives
 // from the previous build), then cut to the pairs found.
-template <class K>
-void build_serial(const std::vector<Vec2>& x, const NeighborRows& cand, const K& kernel,
-                  double s2, PairList& out) {
+template <class V, class K>
+void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
+                  double s2, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   const std::size_t cap = static_cast<std::size_t>(cand.offset[n]);
   out.j.resize(cap);
@@ -25,17 +25,17 @@ void build_serial(const std::vector<Vec2>& x, const NeighborRows& cand, const K&
   out.W.resize(cap);
   out.gradW.resize(cap);
   int* oj = out.j.data();
-  Vec2* orij = out.rij.data();
+  V* orij = out.rij.data();
   double* orr = out.r.data();
   double* ow = out.W.data();
-  Vec2* og = out.gradW.data();
+  V* og = out.gradW.data();
   int p = 0;
   out.offset[0] = 0;
   for (int i = 0; i < n; ++i) {
-    const Vec2 xi = x[i];
+    const V xi = x[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      const Vec2 d = xi - x[j];
+      const V d = xi - x[j];
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
       const double r = std::sqrt(d2);
@@ -45,7 +45,7 @@ void build_serial(const std::vector<Vec2>& x, const NeighborRows& cand, const K&
       orij[p] = d;
       orr[p] = r;
       ow[p] = w;
-      og[p] = r > 0.0 ? d * g : Vec2{};
+      og[p] = r > 0.0 ? d * g : V{};
       ++p;
     }
     out.offset[i + 1] = p;
@@ -58,9 +58,9 @@ void build_serial(const std::vector<Vec2>& x, const NeighborRows& cand, const K&
 }
 
 // Two parallel passes: count the pairs of each row, then fill the rows in place.
-template <class K>
-void build_parallel(const std::vector<Vec2>& x, const NeighborRows& cand, const K& kernel,
-                    double s2, PairList& out) {
+template <class V, class K>
+void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
+                    double s2, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   out.offset[0] = 0;
 #pragma omp parallel for schedule(static)
@@ -82,7 +82,7 @@ void build_parallel(const std::vector<Vec2>& x, const NeighborRows& cand, const 
     int p = out.offset[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      const Vec2 d = x[i] - x[j];
+      const V d = x[i] - x[j];
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
       const double r = std::sqrt(d2);
@@ -92,14 +92,14 @@ void build_parallel(const std::vector<Vec2>& x, const NeighborRows& cand, const 
       out.rij[p] = d;
       out.r[p] = r;
       out.W[p] = w;
-      out.gradW[p] = r > 0.0 ? d * g : Vec2{};
+      out.gradW[p] = r > 0.0 ? d * g : V{};
       ++p;
     }
   }
 }
 
-template <class K>
-void build(const std::vector<Vec2>& x, const NeighborRows& cand, const K& kernel, PairList& out) {
+template <class V, class K>
+void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   const double support = kernel.support();
   const double s2 = support * support;
@@ -112,6 +112,11 @@ void build(const std::vector<Vec2>& x, const NeighborRows& cand, const K& kernel
 
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
                  const kernels::Kernel2& kernel, PairList& out) {
+  std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
+}
+
+void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
+                 const kernels::Kernel3& kernel, PairList3& out) {
   std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
 }
 

@@ -4,26 +4,32 @@
 // sees i) so that per-particle loops need no atomics.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/kernels/kernels.h"
 #include "sph/neighbors/cell_search.h"
 
 namespace sph::neighbors {
 
-struct PairList {
+template <class V>
+struct PairListOf {
   std::vector<int> offset;     // size n + 1
   std::vector<int> j;          // neighbour index
-  std::vector<Vec2> rij;       // x_i - x_j
+  std::vector<V> rij;          // x_i - x_j
   std::vector<double> r;       // |x_i - x_j|
   std::vector<double> W;       // W(r_ij, h)
-  std::vector<Vec2> gradW;     // grad_i W_ij = dW/dr * (x_i - x_j) / r
+  std::vector<V> gradW;        // grad_i W_ij = dW/dr * (x_i - x_j) / r
   double W0 = 0.0;             // W(0, h), the self contribution to summations
   int size() const { return static_cast<int>(offset.size()) - 1; }
   long pairs() const { return static_cast<long>(j.size()); }
 };
 
+using PairList = PairListOf<Vec2>;
+using PairList3 = PairListOf<Vec3>;
+
 // Keeps the candidates closer than the kernel support and evaluates the kernel on them.
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
                  const kernels::Kernel2& kernel, PairList& out);
+void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
+                 const kernels::Kernel3& kernel, PairList3& out);
 
 }  // namespace sph::neighbors

@@ -6,7 +6,8 @@
 
 namespace sph::neighbors {
 
-bool VerletList::update(const std::vector<Vec2>& x) {
+template <class V>
+bool VerletListOf<V>::update(const std::vector<V>& x) {
   bool rebuild = !built_ || x.size() != x_at_build_.size();
   if (!rebuild) {
     const double limit2 = 0.25 * skin_ * skin_;
@@ -23,5 +24,8 @@ bool VerletList::update(const std::vector<Vec2>& x) {
   ++builds_;
   return true;
 }
+
+template class VerletListOf<Vec2>;
+template class VerletListOf<Vec3>;
 
 }  // namespace sph::neighbors

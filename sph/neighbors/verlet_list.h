@@ -4,17 +4,18 @@
 // which guarantees that no pair within `radius` is missed in between.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/cell_search.h"
 
 namespace sph::neighbors {
 
-class VerletList {
+template <class V>
+class VerletListOf {
  public:
-  VerletList(double radius, double skin) : radius_(radius), skin_(skin) {}
+  VerletListOf(double radius, double skin) : radius_(radius), skin_(skin) {}
   // Rebuilds the candidates when needed (first call, particle count change, displacement);
   // returns true if it rebuilt.
-  bool update(const std::vector<Vec2>& x);
+  bool update(const std::vector<V>& x);
   void invalidate() { built_ = false; }
   const NeighborRows& candidates() const { return rows_; }
   double radius() const { return radius_; }
@@ -26,8 +27,11 @@ class VerletList {
   double skin_;
   bool built_ = false;
   long builds_ = 0;
-  std::vector<Vec2> x_at_build_;
+  std::vector<V> x_at_build_;
   NeighborRows rows_;
 };
+
+using VerletList = VerletListOf<Vec2>;
+using VerletList3 = VerletListOf<Vec3>;
 
 }  // namespace sph::neighbors

@@ -6,11 +6,13 @@
 #include <random>
 
 using sph::Vec2;
+using sph::Vec3;
 using sph::neighbors::NeighborRows;
 
 namespace {
 
-void expect_same_rows(const std::vector<Vec2>& x, double radius) {
+template <class V>
+void expect_same_rows(const std::vector<V>& x, double radius) {
   NeighborRows a, b;
   sph::neighbors::cell_search(x, radius, a);
   sph::neighbors::brute_force_search(x, radius, b);
@@ -61,10 +63,10 @@ TEST(CellSearch, NegativeCoordinatesAndCellEdges) {
 
 TEST(CellSearch, EmptyAndSinglePoint) {
   NeighborRows rows;
-  sph::neighbors::cell_search({}, 0.1, rows);
+  sph::neighbors::cell_search(std::vector<Vec2>{}, 0.1, rows);
   EXPECT_EQ(rows.offset, std::vector<int>{0});
   EXPECT_TRUE(rows.index.empty());
-  sph::neighbors::cell_search({Vec2{3, 4}}, 0.1, rows);
+  sph::neighbors::cell_search(std::vector<Vec2>{Vec2{3, 4}}, 0.1, rows);
   EXPECT_EQ(rows.offset, (std::vector<int>{0, 0}));
   EXPECT_TRUE(rows.index.empty());
 }
@@ -84,4 +86,35 @@ TEST(CellSearch, HugeSparseDomainNeedsNoDenseGrid) {
   EXPECT_EQ(rows.count(2), 1);
   EXPECT_EQ(rows.index[rows.offset[2]], 3);
   EXPECT_EQ(rows.count(4), 0);
+}
+
+TEST(CellSearch, ThreeDimensionsEqualsBruteForce) {
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // A compact cloud (the dense grid of cells) at several radii, cells as small as a few
+  // particles and as large as the cloud.
+  std::vector<Vec3> x(1200);
+  for (Vec3& p : x) p = {u(rng), 0.5 * u(rng), 0.25 * u(rng)};
+  for (double radius : {0.02, 0.1, 0.27, 3.0}) expect_same_rows(x, radius);
+  // A sparse scene: clusters far apart along every axis (the sorted list of occupied cells).
+  std::vector<Vec3> y;
+  for (Vec3 c : {Vec3{0, 0, 0}, Vec3{50, -20, 3}, Vec3{-7, 400, -900}})
+    for (int k = 0; k < 200; ++k) y.push_back(c + Vec3{0.03 * u(rng), 0.03 * u(rng), 0.03 * u(rng)});
+  y.push_back(y[5]);                // a duplicate
+  y.push_back({1000.0, 1000.0, 1000.0});
+  y.push_back({1000.0, 1000.0, 1000.25});  // exactly one radius apart: not neighbours
+  expect_same_rows(y, 0.02);
+  expect_same_rows(y, 0.25);
+  NeighborRows rows;
+  sph::neighbors::cell_search(y, 0.25, rows);
+  EXPECT_EQ(rows.count(static_cast<int>(y.size()) - 1), 0);
+  // A cubic lattice with the radius just above its spacing: six neighbours inside.
+  std::vector<Vec3> z;
+  for (int k = -3; k < 3; ++k)
+    for (int j = -3; j < 3; ++j)
+      for (int i = -3; i < 3; ++i) z.push_back({0.1 * i, 0.1 * j, 0.1 * k});
+  expect_same_rows(z, 0.1000001);
+  sph::neighbors::cell_search(z, 0.1000001, rows);
+  const int inner = (3 * 6 + 3) * 6 + 3;  // (0, 0, 0)
+  EXPECT_EQ(rows.count(inner), 6);
 }

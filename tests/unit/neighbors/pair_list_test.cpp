@@ -76,3 +76,38 @@ TEST(PairList, CoincidentPointsHaveZeroGradient) {
   EXPECT_EQ(pl.gradW[0].y, 0.0);
   EXPECT_DOUBLE_EQ(pl.W[0], pl.W0);
 }
+
+TEST(PairList, ThreeDimensionalLatticeSumsToTheNumberDensity) {
+  // An interior particle of a cubic lattice: sum_j W_ij dx^3 is close to 1 with the 3D
+  // normalisation 3 / (2 pi h^3) of the B-spline (eq. 2.113 corrected), the gradients cancel,
+  // and sum_j (x_j - x_i) (x) grad W_ij V_j is close to the identity (the gradient of x).
+  const double dx = 0.01;
+  std::vector<sph::Vec3> x;
+  const int n = 9;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) x.push_back({i * dx, j * dx, k * dx});
+  for (const char* name : {"bspline", "cubic"}) {
+    sph::kernels::Kernel3 kernel;
+    ASSERT_TRUE(sph::kernels::make_kernel(name, 1.3 * dx, kernel));
+    sph::neighbors::NeighborRows rows;
+    sph::neighbors::cell_search(x, sph::kernels::support_of(kernel), rows);
+    sph::neighbors::PairList3 pairs;
+    sph::neighbors::build_pairs(x, rows, kernel, pairs);
+    const int c = (4 * n + 4) * n + 4;
+    double sum = pairs.W0, m[3][3] = {};
+    sph::Vec3 g;
+    for (int q = pairs.offset[c]; q < pairs.offset[c + 1]; ++q) {
+      sum += pairs.W[q];
+      g += pairs.gradW[q];
+      const sph::Vec3 d = -pairs.rij[q];
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) m[a][b] += d[a] * pairs.gradW[q][b] * dx * dx * dx;
+    }
+    EXPECT_NEAR(sum * dx * dx * dx, 1.0, 0.02) << name;
+    EXPECT_LT(sph::norm(g), 1e-9 * sph::norm(pairs.gradW[pairs.offset[c]])) << name;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) EXPECT_NEAR(m[a][b], a == b ? 1.0 : 0.0, 0.02) << name;
+    EXPECT_EQ(pairs.offset[c + 1] - pairs.offset[c] > 26, true) << name;
+  }
+}
