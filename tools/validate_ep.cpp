@@ -196,6 +196,11 @@ int column(const std::string& dir, sph::cli::Parser& cli) {
     f.commit();
   }
   const double err = std::fabs(d.toe - Lref) / Lref;
+  // A toe that does not depend on the spacing: the largest x where the deposit is at least a
+  // tenth of the initial height thick (the layered toe above is a thinner layer at finer dx).
+  double toe_fixed = 0.0;
+  for (std::size_t k = 0; k < d.x.size(); ++k)
+    if (d.height[k] >= 0.1 * H0) toe_fixed = d.x[k] + 0.5 * par.spacing;
   std::printf("# column collapse L0 = %g m, H0 = %g m, a = %g; reference L_inf = L0 (1 + 1.2 a)\n", L0, H0, a);
   std::printf("# columns: measure value\n");
   std::printf("final_max_velocity_m_s %.4g\n", vmax);
@@ -204,6 +209,7 @@ int column(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("height_at_wall_rel_error %.5f\n", std::fabs(d.height_at_wall - H0) / H0);
   std::printf("runout_reference_m %.5g\n", Lref);
   std::printf("runout_toe_m %.5g\n", d.toe);
+  std::printf("runout_toe_tenth_height_m %.5g\n", toe_fixed);
   std::printf("runout_rel_error %.5f\n", err);
   return verdict(err, cli);
 }

@@ -91,6 +91,9 @@ std::vector<ParameterField> make_table() {
       {"GRADCORR", "gradient_correction", "-",
        "1: corrected velocity gradient (Randles-Libersky) in the material, 0: walls only",
        FieldKind::Integer, kEP, false, INTEGER(gradient_correction)},
+      {"WALLSTRESS", "wall_stress", "-",
+       "wall stress: extrapolated from the material, integrated by the wall, or auto",
+       FieldKind::Text, kEP, false, TEXT(wall_stress)},
       {"K0", "k0", "-", "lateral stress ratio of the geostatic start, 0 = unstressed",
        FieldKind::Real, kEP, false, REAL(k0)},
       {"CONT", "continuity", "-", "1 summation 2.51, 2 normalised 2.52, 3 rate 2.55",
@@ -174,6 +177,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.continuity >= 1 && p.continuity <= 3, "CONT", "must be 1, 2 or 3");
     need(p.k0 >= 0, "K0", "must not be negative");
     need(p.gradient_correction == 0 || p.gradient_correction == 1, "GRADCORR", "must be 0 or 1");
+    need(p.wall_stress == "auto" || p.wall_stress == "extrapolated" || p.wall_stress == "integrated",
+         "WALLSTRESS", "unknown '" + p.wall_stress + "' (known: auto, extrapolated, integrated)");
   }
   if (p.mode == Mode::CamClay) {
     need(p.mcc_lambda > p.mcc_kappa && p.mcc_kappa > 0, "LAMBDA/KAPPA",

@@ -67,6 +67,11 @@ struct Parameters {
   double av_eps = 0.01;             // k of eq. 2.62
   double artificial_stress = 0.0;   // epsilon of Monaghan (2000); 0: off
   long gradient_correction = 0;     // 1: corrected velocity gradient in the material too
+  // Stress of the walls: "extrapolated" from the material every step, "integrated" by the wall
+  // particles from their own velocity gradient, "auto": extrapolated for the plastic modes
+  // (EP = 2, 3) when every wall is at rest, integrated for an elastic body (bonded supports)
+  // or when some wall is driven (a shear frame).
+  std::string wall_stress = "auto";
   double k0 = 0.0;                  // geostatic lateral ratio (0: no initial stress)
   long continuity = 1;              // 1: summation 2.51, 2: normalised 2.52, 3: rate 2.55
   double dilatancy_angle = 0.0;     // psi [deg] (EP = 2; psi = phi: associated)

@@ -11,6 +11,7 @@
 #include "sph/physics/solid_boundary.h"
 #include "sph/physics/stress_divergence.h"
 #include "sph/physics/velocity_gradient.h"
+#include "sph/physics/wall_stress_extrapolation.h"
 #include "sph/schemes/time_step_bound.h"
 
 namespace sph::schemes {
@@ -88,7 +89,13 @@ std::vector<std::string> SolidExplicit::terms() const {
               num(av_.k) + " (2.60-2.64)");
   if (as_.epsilon > 0)
     t.push_back("artificial stress epsilon " + num(as_.epsilon) + ", n 4 (Monaghan 2000)");
-  t.push_back("boundary: prescribed velocity per pnbf, own stress from a corrected gradient (docs/physics-ep.md)");
+  t.push_back(p_.wall_stress == "extrapolated"
+                  ? "boundary: prescribed velocity per pnbf; walls at rest: stress extrapolated from the material (Adami 2012 / Bui 2021)"
+              : p_.wall_stress == "integrated"
+                  ? "boundary: prescribed velocity per pnbf, own stress from a corrected gradient (docs/physics-ep.md)"
+                  : p_.mode == Mode::Elastic
+                        ? "boundary: prescribed velocity per pnbf, own stress from a corrected gradient (elastic: bonded supports)"
+                        : "boundary: prescribed velocity per pnbf; stress extrapolated from the material when every wall is at rest (Adami 2012 / Bui 2021), else integrated");
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
   return t;
 }
@@ -111,9 +118,22 @@ void SolidExplicit::prepare(ParticleSet& s) {
     active_[i] = !s.is_boundary(i);
     boundary_[i] = s.is_boundary(i);
   }
+  bool walls_at_rest = true;
+  for (int i = 0; i < n; ++i)
+    if (s.is_boundary(i) && norm2(v_prescribed_[i]) > 0.0) walls_at_rest = false;
+  // auto: a plastic material flows over walls at rest (a floor under a runout) and takes its
+  // wall stress from the material; an elastic body is bonded to its supports (a clamped plate:
+  // the integrated wall stress clamps it, the extrapolated one let the period grow by 2.3 %),
+  // and a driven frame drags the material by its own stress.
+  const bool extrapolate = p_.wall_stress == "extrapolated" ||
+                           (p_.wall_stress == "auto" && walls_at_rest && p_.mode != Mode::Elastic);
+  extrapolated_.assign(n, 0);
+  if (extrapolate)
+    for (int i = 0; i < n; ++i) extrapolated_[i] = s.is_boundary(i);
   verlet_.invalidate();
   build_pairs(s);
   effective_density(s, p_.density, rho_eff_);
+  if (extrapolate) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
   physics::boundary_presented_velocity(s, pairs_, rho_eff_, s.v, v_prescribed_, v_seen_);
   update_wave_speed(s);
   acceleration(s);
@@ -193,6 +213,7 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
   const Mode mode = p_.mode;
 #pragma omp parallel for schedule(static) reduction(+ : plastic) if (n > 4000)
   for (int i = 0; i < n; ++i) {
+    if (extrapolated_[i]) continue;  // set from the material below
     const physics::Stress2 s0{st.sxx[i], st.syy[i], st.szz[i], st.sxy[i]};
     const physics::VelocityGradient& L = L_[i];
     physics::Stress2 s1;
@@ -243,6 +264,7 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
     plastic += yielded;
   }
   report.plastic = plastic;
+  physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
 }
 
 void SolidExplicit::acceleration(ParticleSet& s) {

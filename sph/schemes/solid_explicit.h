@@ -11,7 +11,8 @@
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}                           (2.123)
 // The laws are the pointwise ones of sph/physics (linear_elastic, drucker_prager,
 // modified_cam_clay); the law is chosen once per step, never per particle. Boundary particles
-// follow sph/physics/solid_boundary.h. No pressure field and no pressure solve exist here.
+// follow sph/physics/solid_boundary.h; walls at rest take their stress from the material
+// (sph/physics/wall_stress_extrapolation.h). No pressure field and no pressure solve exist here.
 #include <memory>
 #include <vector>
 
@@ -63,6 +64,7 @@ class SolidExplicit : public Scheme {
   neighbors::VerletList verlet_;
   neighbors::PairList pairs_;
   std::vector<char> active_, boundary_, corrected_;   // material particles; boundary particles
+  std::vector<char> extrapolated_;                    // walls whose stress is extrapolated
   std::vector<Vec2> v_prescribed_, v_seen_, acc_, xn_;
   std::vector<double> rho_eff_, drho_, c_;
   std::vector<physics::VelocityGradient> L_;

@@ -80,7 +80,11 @@ case $ACTION in
     dirty=$(git -C "$S" status --porcelain --untracked-files=no -- sph 2>/dev/null | head -1)
     {
       echo "# made by: make references (tests/pipeline/reference.sh store, recipe reference/$NAME/recipe)"
-      echo "commit $commit${dirty:+ with uncommitted changes to sph/}"
+      if [ -n "$dirty" ]; then
+        echo "commit: the commit that stores these files (made on top of $commit with its changes to sph/)"
+      else
+        echo "commit $commit"
+      fi
       echo "date $(date -u +%Y-%m-%d)"
       echo "threads ${OMP_NUM_THREADS:-1}"
     } > "$R/PROVENANCE"
