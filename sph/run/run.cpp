@@ -197,12 +197,21 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
           *log << opt.caller << ": step " << step + 1 << ": back to single steps\n";
       }
       last_nsub = nsub;
-      const double h = p.dt / static_cast<double>(nsub);
+      // The bound must hold on every sub-step, not only at the start of the step: a flow that
+      // speeds up within a large DT (a dam break at DT = 0.1 s) tightens it. When a sub-step
+      // finds the bound below its own size, the rest of the step is split again.
+      double h = p.dt / static_cast<double>(nsub);
+      double bound_dt = bound.dt;  // the bound at the start of the coming sub-step
+      double done = 0.0;
+      long taken = 0;
       schemes::StepReport rep;
       for (long q = 0; q < nsub; ++q) {
         rep = schemes::StepReport{};
-        scheme->advance(s, h, step + 1, time + q * h, rep);
-        check_finite(s, step + 1, time + (q + 1) * h);
+        sum.worst_step_ratio = std::max(sum.worst_step_ratio, h / bound_dt);
+        scheme->advance(s, h, step + 1, time + done, rep);
+        done += h;
+        ++taken;
+        check_finite(s, step + 1, time + done);
         if (force) {
           const std::vector<Vec2>& gf = scheme->gauge_forces();
           for (std::size_t g = 0; g < force_sum.size(); ++g) force_sum[g] += gf[g] * h;
@@ -212,7 +221,30 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         ++solver_calls;
         sum.wall_corrections += rep.wall_corrections;
         sum.implicit_steps += rep.implicit_iterations > 0;
+        if (nsub > 1 && q + 1 < nsub) {
+          const schemes::StepBound now = scheme->stable_step(s);
+          bound_dt = now.dt;
+          if (h > now.dt) {
+            if (!p.substep) {
+              std::ostringstream os;
+              os << "the stable step fell to " << now.dt << " s (" << now.limit
+                 << ") within the step; reduce DT";
+              throw NumericalError(step + 1, time + done, -1, os.str());
+            }
+            const double left = p.dt - done;
+            const long more = static_cast<long>(std::ceil(left / now.dt));
+            if (taken + more > 100000) {
+              std::ostringstream os;
+              os << "the stable step " << now.dt << " s (" << now.limit << ") needs more than "
+                 << 100000 << " sub-steps of DT = " << p.dt << " s; the state is running away";
+              throw NumericalError(step + 1, time + done, -1, os.str());
+            }
+            h = left / static_cast<double>(more);
+            nsub = q + 1 + more;
+          }
+        }
       }
+      nsub = taken;
       sum.substeps += nsub;
       ++step;
       time = start.time + (step - start.step) * p.dt;
@@ -293,10 +325,10 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
                   "solver iterations/step %.1f  implicit viscous steps %ld  wall corrections %ld  "
-                  "frames %d  peak memory %.1f MiB\n",
+                  "frames %d  peak memory %.1f MiB  step/bound %.3f\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations, sum.implicit_steps,
-                  sum.wall_corrections, sum.frames, peak_memory_mib());
+                  sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio);
     *log << line;
     if (p.outflow)
       *log << "outflow: " << sum.outflow_particles << " particles left the domain, "

@@ -31,6 +31,9 @@ struct RunSummary {
   double front = 0.0;           // largest x of a material particle at the end [m]
   double mean_solver_iterations = 0.0;
   long implicit_steps = 0;
+  // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
+  // step is sub-stepped, and its rest split again, whenever the bound falls below it.
+  double worst_step_ratio = 0.0;
   long wall_corrections = 0;
   int particles = 0;
   std::size_t particle_bytes = 0;

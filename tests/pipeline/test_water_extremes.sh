@@ -22,6 +22,22 @@ fi
 grep -q 'exceeds the stable step' "$W/refuse.log" || fail "refusal does not name the cause"
 finite "$W/dt"
 
+# 1b. DT 200 times the stable step (0.1 s, 3 steps of the dam break): the bound holds on every
+# sub-step as the flow speeds up (the rest of a step is split again), so the run ends where the
+# book's DT ends: largest speed within 5 % of the 5e-4 s run's, no particle out of the tank.
+prepare big "$S/data/dambreak/scene.txt"
+"$B/dlsph" -C "$W/big" --dt 0.1 --steps 3 2>"$W/big.log" || fail "DT 0.1 s run failed"
+"$B/dlsph" -C "$W/dt" --steps 600 --dt 5e-4 2>"$W/fine.log" || fail "DT 5e-4 s run failed"
+ratio=$(sed -n 's|.*step/bound \([0-9.]*\).*|\1|p' "$W/big.log")
+vbig=$(sed -n 's|.*max velocity \([0-9.e+-]*\) m/s.*|\1|p' "$W/big.log")
+vfine=$(sed -n 's|.*max velocity \([0-9.e+-]*\) m/s.*|\1|p' "$W/fine.log")
+echo "DT 0.1 s: step/bound $ratio, largest speed $vbig m/s (DT 5e-4 s: $vfine m/s)"
+awk -v r="$ratio" -v a="$vbig" -v b="$vfine" 'BEGIN{exit !(r <= 1.0 && a < 1.05 * b && a > 0.95 * b)}' ||
+  fail "the large DT did not hold the stable bound on every sub-step"
+awk '!/^#/ && NF > 5 && $2 > 0 && ($3 < 0 || $3 > 0.6 || $4 < 0) {n++} END{exit n > 0}' "$W/big/MOVE.MGF" ||
+  fail "particles left the tank at DT 0.1 s"
+finite "$W/big"
+
 # 2. A single fluid particle falls onto the bed and stays in the tank.
 prepare single "$S/tests/pipeline/scenes/water-single.txt"
 "$B/dlsph" -C "$W/single" -q || fail "single particle"
