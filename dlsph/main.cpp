@@ -8,6 +8,7 @@
 #include "sph/io/parameters_file.h"
 #include "sph/io/provenance.h"
 #include "sph/io/state_file.h"
+#include "sph/model/particle_checks.h"
 #include "sph/run/run.h"
 
 namespace {
@@ -45,6 +46,7 @@ int body(int argc, char** argv) {
   sph::io::StateHeader header;
   sph::ParticleSet s = sph::io::read_state(state, p.mode, p.particle_count, header,
                                                  p.outflow == 1);
+  sph::model::check_speeds(s, state, 3);
   sph::run::RunOptions opt;
   opt.provenance = sph::io::provenance("dlsph", argc, argv);
   opt.log = cli.has("--quiet") ? nullptr : &std::cerr;

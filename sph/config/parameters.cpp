@@ -138,6 +138,14 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.screen_every > 0, "NSCREEN", "screen output interval must be at least 1");
   need(p.spacing > 0, "DX", "particle spacing must be positive");
   need(p.smoothing_length > 0, "H", "smoothing length must be positive");
+  // h below dx leaves a particle with almost no neighbour inside the support (2h for the
+  // B-spline): the sums of every term lose their meaning and the run fails later, blaming the
+  // time step (a smoothing_ratio of 0.1 stopped at step 41).
+  if (p.smoothing_length > 0 && p.spacing > 0)
+    need(p.smoothing_length >= p.spacing * (1 - 1e-9), "H",
+         "smoothing length " + std::to_string(p.smoothing_length) + " m is below the spacing DX " +
+             std::to_string(p.spacing) + " m: the kernel would reach too few neighbours (use h >= dx, "
+             "smoothing_ratio >= 1; the scenes use 1.0-1.3)");
   need(p.outflow == 0 || p.outflow == 1, "OUTFLOW", "must be 0 or 1");
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",

@@ -29,6 +29,7 @@ Scene parse(const RecordFile& file) {
     if (f.scene_key[0] != '\0') by_scene_key[f.scene_key] = &f;
   std::map<std::string, const Record*> given;  // scene key -> the record that gave it
   bool have_mode = false, have_h = false;
+  int ratio_line = 0;
   double slope_deg = 0.0;
   bool have_slope = false, have_gravity = false;
 
@@ -66,6 +67,7 @@ Scene parse(const RecordFile& file) {
       have_slope = true;
     } else if (key == "smoothing_ratio") {
       sc.smoothing_ratio = file.number(r, 1, "smoothing_ratio");
+      ratio_line = r.line;
       if (sc.smoothing_ratio <= 0) file.fail(r, "smoothing_ratio", "must be positive");
     } else if (key == "boundary") {
       WallSpec w;
@@ -195,6 +197,24 @@ Scene parse(const RecordFile& file) {
   }
   if (sc.materials.empty() && sc.walls.empty())
     throw InputError(whole, "the scene has neither boundaries nor materials");
+  // The values are checked here, where they are first read, so that discretize never writes a
+  // 2.dat that fc refuses: each problem names the scene line of its key.
+  for (const std::string& problem : check_parameters(p)) {
+    const std::string key = problem.substr(0, problem.find(':'));
+    std::string scene_key;
+    for (const ParameterField& f : parameter_table())
+      if (key == f.key) scene_key = f.scene_key;
+    int line = 0;
+    if (key == "H" && !have_h) {
+      scene_key = ratio_line ? "smoothing_ratio" : "spacing";
+      line = ratio_line;
+    }
+    const auto it = given.find(scene_key);
+    if (it != given.end()) line = it->second->line;
+    if (key == "GX" || key == "GY") scene_key = "gravity";
+    throw InputError({file.path(), line, scene_key.empty() ? key : scene_key},
+                     problem.substr(problem.find(':') + 2));
+  }
   return sc;
 }
 

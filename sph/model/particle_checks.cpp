@@ -1,6 +1,8 @@
 #include "sph/model/particle_checks.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "sph/core/error.h"
 #include "sph/neighbors/cell_search.h"
@@ -13,7 +15,19 @@ namespace {
 int line_of(const ParticleSet& s, int i) { return s.id[i] + 2; }
 }  // namespace
 
+void check_speeds(const ParticleSet& s, const std::string& file, int header_lines) {
+  for (int i = 0; i < s.size(); ++i)
+    if (std::hypot(s.v[i].x, s.v[i].y) > kMaxInitialSpeed) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "particle %d moves at %.3g m/s, above the %.0f m/s that any "
+                    "flow of this field stays below (water's sound speed is 1500 m/s)",
+                    s.id[i], std::hypot(s.v[i].x, s.v[i].y), kMaxInitialSpeed);
+      throw InputError({file, i + header_lines + 1, "vx vy"}, buf);
+    }
+}
+
 void check_particles(const ParticleSet& s, const Parameters& p, const std::string& file) {
+  check_speeds(s, file, 2);
   const int n = s.size();
   neighbors::NeighborRows rows;
   neighbors::cell_search(s.x, 0.1 * p.spacing, rows);

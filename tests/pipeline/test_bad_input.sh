@@ -55,5 +55,24 @@ expect_error 1 "cross.txt:6: field 'material': contour crosses itself" "$B/discr
 printf 'mode water\ndensity 1000\nsteps 1\ndt 1e-3\nspacing 0.01\nwobble 3\n' > "$W/kw.txt"
 expect_error 1 "kw.txt:6: field 'wobble': unknown scene keyword" "$B/discretize" "$W/kw.txt" -o "$W/x"
 
+# Non-physical values where they are first read (issue "a run that refuses wrong answers"):
+# a speed of 1e300 m/s in 1.dat (it used to run on with dt -1e-22), the same in FC.DAT, a
+# negative density and a smoothing length below the spacing in the scene (discretize used to
+# write them into 2.dat), each naming the file, line and field, with nothing written.
+cp "$W/FC.good" "$W/FC.DAT"
+sed '6s/^\([0-9]* [^ ]* [^ ]*\) 0 /\1 1e300 /' "$W/1.good" > "$W/1.dat"
+expect_error 1 "1.dat:6: field 'vx vy': particle 4 moves at 1e+300 m/s" "$B/fc" -C "$W"
+cmp -s "$W/FC.DAT" "$W/FC.good" || fail "FC.DAT changed after a failed fc"
+cp "$W/1.good" "$W/1.dat"
+awk 'NR==10 && !/^#/ {$8="1e300"} {print}' "$W/FC.good" > "$W/FC.DAT"
+expect_error 1 "FC.DAT:10: field 'vx vy'" "$B/dlsph" -C "$W" -q
+[ ! -e "$W/MOVE.MGF" ] || fail "MOVE.MGF written from a state with a 1e300 m/s particle"
+cp "$W/FC.good" "$W/FC.DAT"
+printf 'mode water\ndensity -1000\nsteps 1\ndt 1e-3\nspacing 0.01\nmaterial 1\n0 0\n1 0\n1 1\n0 1\nend\n' > "$W/neg.txt"
+expect_error 1 "neg.txt:2: field 'density': density must be positive" "$B/discretize" "$W/neg.txt" -o "$W/neg"
+[ ! -e "$W/neg/2.dat" ] || fail "discretize wrote a 2.dat with a negative density"
+printf 'mode water\ndensity 1000\nsteps 1\ndt 1e-3\nspacing 0.01\nsmoothing_ratio 0.1\nmaterial 1\n0 0\n1 0\n1 1\n0 1\nend\n' > "$W/h.txt"
+expect_error 1 "h.txt:6: field 'smoothing_ratio': smoothing length .* is below the spacing" "$B/discretize" "$W/h.txt" -o "$W/h"
+
 ls -a "$W" | grep -q '\.tmp\.' && fail "temporary file left behind"
 echo "bad input: ok"
