@@ -19,7 +19,7 @@ help:
 	@echo "make test            build and run the whole test suite"
 	@echo "make run CASE=NAME   run data/NAME through discretize, fc, dlsph into out/NAME"
 	@echo "make plots CASE=NAME pictures of out/NAME (frames, GIF, curves)"
-	@echo "make validate        run the validation cases and print their errors"
+	@echo "make validate        run the validation cases: errors, a verdict per bound, N passed, N failed"
 	@echo "make figures         the book's figures into figures/ (also make fig-4.2 ...)"
 	@echo "make bench           error against run time tables (docs/benchmarks.md)"
 	@echo "make flume-geometry  the flume of book 4.2.2 in three set-ups (docs/validation-bingham.md)"

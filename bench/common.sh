@@ -26,8 +26,23 @@ ensure_run() {
   _root=$(cd "$(dirname "$0")/../.." 2>/dev/null && pwd)
   [ -f "$_root/data/$3/scene.txt" ] || _root=$(cd "$(dirname "$0")/.." && pwd)
   if [ ! -f "$2/$3/MOVE.MGF" ] || [ "$_root/data/$3/scene.txt" -nt "$2/$3/MOVE.MGF" ]; then
-    run_scene "$1" "$_root/data/$3/scene.txt" "$2/$3"
+    if ! run_scene "$1" "$_root/data/$3/scene.txt" "$2/$3"; then
+      echo "the run of data/$3 failed:"; tail -3 "$2/$3"/*.log; return 1
+    fi
   fi
+}
+# check_case VERDICTS LABEL BOUND CMD...: runs a validation tool with --max-error BOUND (none
+# when BOUND is '-'), shows its output and appends 'PASS LABEL' or 'FAIL LABEL' to the file
+# VERDICTS; a tool that fails for another reason (exit status other than 0 and 3) stops.
+check_case() {
+  _v=$1; _label=$2; _bound=$3; shift 3
+  if [ "$_bound" = - ]; then "$@"; echo "   -> reported only (no bound)"; return 0; fi
+  _st=0; "$@" --max-error "$_bound" || _st=$?
+  case $_st in
+    0) echo "   -> PASS (bound $_bound)"; echo "PASS $_label" >> "$_v" ;;
+    3) echo "   -> FAIL (bound $_bound)"; echo "FAIL $_label" >> "$_v" ;;
+    *) echo "   -> the tool failed (status $_st)"; return 1 ;;
+  esac
 }
 # bench_point RUNS BUILD SCENEFILE DIR KEY=VALUE...: runs the scene RUNS times into DIR and
 # sets W (median wall time [s]), NP (particles), RATE (particle-steps/s over STEPS, which the
@@ -43,4 +58,17 @@ bench_point() {
   NP=$(grep -m1 ' N ' "$3/2.dat" | awk '{print $1}')
   RATE=$(awk -v np="$NP" -v n="${STEPS:-0}" -v w="$W" 'BEGIN{printf "%.3g", (w > 0) ? np*n/w : 0}')
   ITS=$(grep '^summary:' "$3/dlsph.log" | sed 's|.*solver iterations/step \([^ ]*\).*|\1|')
+}
+# check_measure VERDICTS LABEL BOUND MEASURE FIELD CMD...: runs a validation tool, shows its
+# output and judges field FIELD of its line MEASURE against BOUND (PASS / FAIL into VERDICTS).
+check_measure() {
+  _v=$1; _label=$2; _bound=$3; _measure=$4; _field=$5; shift 5
+  _out=$("$@") || { echo "$_out"; echo "   -> the tool failed"; return 1; }
+  echo "$_out"
+  _val=$(echo "$_out" | awk -v m="$_measure" -v f="$_field" '$1 == m {print $f}')
+  if awk -v x="$_val" -v b="$_bound" 'BEGIN{exit !(x != "" && x <= b)}'; then
+    echo "   -> PASS ($_measure $_val, bound $_bound)"; echo "PASS $_label" >> "$_v"
+  else
+    echo "   -> FAIL ($_measure $_val, bound $_bound)"; echo "FAIL $_label" >> "$_v"
+  fi
 }

@@ -1,22 +1,30 @@
 #!/bin/sh
 # make validate: runs the validation scenes (when their output is missing or older than the
-# scene) and prints their errors against experiment and theory (docs/validation.md).
+# scene) and prints their errors against experiment and theory (docs/validation.md), each with
+# its verdict against the bound of its test; stops at a run that fails, and ends with
+# 'N passed, N failed' (non-zero exit when a case fails).
 set -eu
 B=$1; OUT=$2
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-need() {  # need SCENE: run data/SCENE into OUT/SCENE unless up to date
-  if [ ! -f "$OUT/$1/MOVE.MGF" ] || [ "$ROOT/data/$1/scene.txt" -nt "$OUT/$1/MOVE.MGF" ]; then
-    make -C "$ROOT" --no-print-directory -s run CASE="$1" OUT="$OUT" >/dev/null 2>&1 ||
-      { echo "run of $1 failed"; exit 1; }
-  fi
-}
-for s in dambreak dambreak-viscous ritter hydrostatic tank-gauges; do need $s; done
-echo "== dambreak: Martin and Moyce (1952)"; "$B/validate" martin-moyce "$OUT/dambreak"
+. "$ROOT/bench/common.sh"
+mkdir -p "$OUT"
+V="$OUT/validate.verdicts"
+: > "$V"
+for s in dambreak dambreak-viscous dambreak-wc ritter hydrostatic tank-gauges; do ensure_run "$B" "$OUT" $s; done
+echo "== dambreak: Martin and Moyce (1952), mean front and height errors"
+check_case "$V" dambreak 0.15 "$B/validate" martin-moyce "$OUT/dambreak"
+echo "== dambreak-wc (weakly compressible, eq. 6.2): the same experiment"
+check_case "$V" dambreak-wc 0.15 "$B/validate" martin-moyce "$OUT/dambreak-wc"
 echo "== dambreak-viscous (eta = 1.7 Pa s): front against the same experiment (it must lag)"
 "$B/validate" martin-moyce "$OUT/dambreak-viscous" | grep front
-echo "== ritter: Ritter (1892)"; "$B/validate" ritter "$OUT/ritter" --h0 0.1
-echo "== hydrostatic tank"; "$B/validate" hydrostatic "$OUT/hydrostatic"
+echo "== ritter: Ritter (1892)"
+check_case "$V" ritter 0.06 "$B/validate" ritter "$OUT/ritter" --h0 0.1
+echo "== hydrostatic tank"
+check_case "$V" hydrostatic 0.05 "$B/validate" hydrostatic "$OUT/hydrostatic"
 echo "== tank-gauges: force gauges against rho g H^2 / 2 and the weight"
-"$B/validate" wall-force "$OUT/tank-gauges"
-for v in "$ROOT"/bench/validate-*.sh; do [ -x "$v" ] && "$v" "$B" "$OUT"; done
-exit 0
+check_case "$V" tank-gauges - "$B/validate" wall-force "$OUT/tank-gauges"
+for v in "$ROOT"/bench/validate-*.sh; do [ -x "$v" ] && "$v" "$B" "$OUT" "$V"; done
+pass=$(grep -c '^PASS' "$V" || true); fail=$(grep -c '^FAIL' "$V" || true)
+[ "$fail" = 0 ] || { echo "failed:"; grep '^FAIL' "$V" | sed 's/^FAIL /  /'; }
+echo "validate: $pass passed, $fail failed"
+[ "$fail" = 0 ]

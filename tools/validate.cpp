@@ -66,6 +66,11 @@ int martin_moyce(const std::string& dir, sph::cli::Parser& cli) {
   const double n2 = cli.get_double("--n2", 2.0);
   const std::string data = cli.get("--data", GEOSPH_SOURCE_DIR "/reference/martin_moyce_1952");
   const double bound = cli.get_double("--max-error", -1);
+  // The stored series are those of n^2 = 2 (the book's column, 2a high); another n^2 would be
+  // compared with them while the header said otherwise.
+  if (n2 != 2.0)
+    cli.problem("--n2: only the n^2 = 2 series of Martin and Moyce (1952) are stored (" + data +
+                "/front_n2.txt, height_n2.txt)");
   cli.finish();
   sph::io::ColumnTable move(dir + "/MOVE.MGF");
   const auto frames = material_frames(move);

@@ -74,5 +74,8 @@ expect_error 1 "neg.txt:2: field 'density': density must be positive" "$B/discre
 printf 'mode water\ndensity 1000\nsteps 1\ndt 1e-3\nspacing 0.01\nsmoothing_ratio 0.1\nmaterial 1\n0 0\n1 0\n1 1\n0 1\nend\n' > "$W/h.txt"
 expect_error 1 "h.txt:6: field 'smoothing_ratio': smoothing length .* is below the spacing" "$B/discretize" "$W/h.txt" -o "$W/h"
 
+# validate: an n^2 without stored data is refused rather than compared with the n^2 = 2 series.
+expect_error 2 "only the n^2 = 2 series" "$B/validate" martin-moyce "$W" --n2 1
+
 ls -a "$W" | grep -q '\.tmp\.' && fail "temporary file left behind"
 echo "bad input: ok"
