@@ -9,6 +9,7 @@
 #include "sph/io/provenance.h"
 #include "sph/io/state_file.h"
 #include "sph/model/particle_checks.h"
+#include "sph/run/interrupt.h"
 #include "sph/run/run.h"
 
 namespace {
@@ -50,7 +51,14 @@ int body(int argc, char** argv) {
   sph::run::RunOptions opt;
   opt.provenance = sph::io::provenance("dlsph", argc, argv);
   opt.log = cli.has("--quiet") ? nullptr : &std::cerr;
-  sph::run::run_simulation(p, s, header, opt);
+  sph::run::install_interrupt_handlers();
+  const sph::run::RunSummary sum = sph::run::run_simulation(p, s, header, opt);
+  // Interrupted: outputs closed and RESTART.DAT written; the shell's status of that signal.
+  if (sum.interrupted_by) {
+    std::cerr << "dlsph: interrupted at step " << sum.steps + header.step
+              << "; outputs closed, RESTART.DAT written (resume with --restart RESTART.DAT)\n";
+    return 128 + sum.interrupted_by;
+  }
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "sph/physics/artificial_stress_monaghan2000.h"
 
+#include "sph/neighbors/parallel_threshold.h"
+
 #include <cmath>
 
 namespace sph::physics {
@@ -24,11 +26,11 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
                            std::vector<StressTerm2>& R, std::vector<Vec2>& acc) {
   const int n = pairs.size();
   R.resize(n);
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i)
     R[i] = artificial_stress_tensor(as.epsilon, st.sxx[i], st.syy[i], st.sxy[i], rho[i]);
   const double inv = as.W_dp > 0.0 ? 1.0 / as.W_dp : 0.0;
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     Vec2 a;

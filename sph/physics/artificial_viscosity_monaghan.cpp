@@ -1,5 +1,7 @@
 #include "sph/physics/artificial_viscosity_monaghan.h"
 
+#include "sph/neighbors/parallel_threshold.h"
+
 namespace sph::physics {
 
 void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairList& pairs,
@@ -7,7 +9,7 @@ void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairLi
                             const std::vector<Vec2>& v, const std::vector<double>& c,
                             const std::vector<char>& active, std::vector<Vec2>& acc) {
   const int n = pairs.size();
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     Vec2 a;

@@ -1,5 +1,7 @@
 #include "sph/physics/solid_boundary.h"
 
+#include "sph/neighbors/parallel_threshold.h"
+
 namespace sph::physics {
 
 void boundary_presented_velocity(const ParticleSet& s, const neighbors::PairList& pairs,
@@ -8,7 +10,7 @@ void boundary_presented_velocity(const ParticleSet& s, const neighbors::PairList
                                  std::vector<Vec2>& v_out) {
   const int n = s.size();
   v_out.resize(n);
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!s.is_boundary(i)) {
       v_out[i] = v[i];

@@ -1,12 +1,14 @@
 #include "sph/physics/stress_divergence.h"
 
+#include "sph/neighbors/parallel_threshold.h"
+
 namespace sph::physics {
 
 void add_stress_divergence(const neighbors::PairList& pairs, const std::vector<double>& m,
                            const std::vector<double>& rho, const StressFields& st,
                            const std::vector<char>& active, std::vector<Vec2>& acc) {
   const int n = pairs.size();
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     const double ri2 = 1.0 / (rho[i] * rho[i]);

@@ -1,5 +1,7 @@
 #include "sph/physics/velocity_gradient.h"
 
+#include "sph/neighbors/parallel_threshold.h"
+
 namespace sph::physics {
 
 void velocity_gradient(const neighbors::PairList& pairs, const std::vector<double>& m,
@@ -7,7 +9,7 @@ void velocity_gradient(const neighbors::PairList& pairs, const std::vector<doubl
                        const std::vector<char>& corrected, std::vector<VelocityGradient>& L) {
   const int n = pairs.size();
   L.assign(n, VelocityGradient{});
-#pragma omp parallel for schedule(static) if (n > 4000)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     VelocityGradient g, B;   // B stored as a gradient: B.ab = sum V (x_j - x_i)_a dW/dx_b
     for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {

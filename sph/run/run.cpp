@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -17,6 +18,7 @@
 #include "sph/output/force_file.h"
 #include "sph/output/move_file.h"
 #include "sph/output/step_file.h"
+#include "sph/run/interrupt.h"
 
 namespace sph::run {
 
@@ -284,6 +286,19 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
           force_time = 0.0;
         }
       }
+      if (const int sig = pending_interrupt()) {
+        if (!(k % p.output_every == 0 || k == p.steps)) {
+          move.write_frame(s, step, time);
+          stepf.write(s, step, time);
+        }
+        sum.interrupted_by = sig;
+        std::ostringstream os;
+        os << "run stopped: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " at step "
+           << step << " (t = " << time << " s); resume with --restart RESTART.DAT";
+        stop_note = os.str();
+        if (log) *log << opt.caller << ": " << stop_note << "\n";
+        break;
+      }
       if (log && (k % p.screen_every == 0 || k == p.steps)) {
         const double wall = std::chrono::duration<double>(clock::now() - t0).count();
         const double rate = wall > 0 ? particle_steps / wall : 0.0;
@@ -314,9 +329,9 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
     if (!s.is_boundary(i)) sum.front = std::max(sum.front, s.x[i].x);
   if (!std::isfinite(sum.front)) sum.front = 0.0;
   sum.frames = move.frames();
-  move.commit();
-  stepf.commit();
-  if (force) force->commit();
+  move.commit(stop_note);
+  stepf.commit(stop_note);
+  if (force) force->commit(stop_note);
   if (opt.write_restart)
     io::write_state(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time}, opt.provenance);
   if (log) {

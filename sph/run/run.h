@@ -34,6 +34,7 @@ struct RunSummary {
   // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
   // step is sub-stepped, and its rest split again, whenever the bound falls below it.
   double worst_step_ratio = 0.0;
+  int interrupted_by = 0;       // SIGINT / SIGTERM that ended the run early, 0 if none
   long wall_corrections = 0;
   int particles = 0;
   std::size_t particle_bytes = 0;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "sph/core/error.h"
+#include "sph/neighbors/parallel_threshold.h"
 #include "sph/physics/continuity_rate.h"
 #include "sph/physics/density_summation.h"
 #include "sph/physics/solid_boundary.h"
@@ -211,7 +212,7 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
   const int n = s.size();
   int plastic = 0;
   const Mode mode = p_.mode;
-#pragma omp parallel for schedule(static) reduction(+ : plastic) if (n > 4000)
+#pragma omp parallel for schedule(static) reduction(+ : plastic) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (extrapolated_[i]) continue;  // set from the material below
     const physics::Stress2 s0{st.sxx[i], st.syy[i], st.szz[i], st.sxy[i]};
