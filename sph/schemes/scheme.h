@@ -27,6 +27,9 @@ struct StepBound {
   std::string limit;   // "CFL", "force", "viscous", "elastic wave", ...
 };
 
+// A number as the term lists print it (shortest form of operator<<: 0.1, 5.84e+06).
+std::string term_number(double v);
+
 class Scheme {
  public:
   virtual ~Scheme() = default;

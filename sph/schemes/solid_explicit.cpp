@@ -19,12 +19,6 @@ namespace sph::schemes {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 // The densities the terms see: the boundary at rho0 (its summation is truncated outward),
 // the material never below 1e-3 rho0 (a particle torn loose keeps a finite 1/rho^2).
 void effective_density(const ParticleSet& s, double rho0, std::vector<double>& rho) {
@@ -71,25 +65,25 @@ std::vector<std::string> SolidExplicit::terms() const {
               (p_.gradient_correction ? ", kernel-gradient correction everywhere" : ""));
   switch (p_.mode) {
     case Mode::Elastic:
-      t.push_back("Jaumann rate (2.92-2.101) + linear elasticity (2.65-2.70), E " + num(p_.young) +
-                  " Pa, nu " + num(p_.poisson));
+      t.push_back("Jaumann rate (2.92-2.101) + linear elasticity (2.65-2.70), E " + term_number(p_.young) +
+                  " Pa, nu " + term_number(p_.poisson));
       break;
     case Mode::DruckerPrager:
-      t.push_back("Jaumann rate + Drucker-Prager (2.86-2.91), phi " + num(p_.friction_angle) +
-                  " deg, c " + num(p_.cohesion) + " Pa, psi " + num(p_.dilatancy_angle) +
-                  " deg, tension cut-off " + num(dp_.tension_cutoff) + " Pa");
+      t.push_back("Jaumann rate + Drucker-Prager (2.86-2.91), phi " + term_number(p_.friction_angle) +
+                  " deg, c " + term_number(p_.cohesion) + " Pa, psi " + term_number(p_.dilatancy_angle) +
+                  " deg, tension cut-off " + term_number(dp_.tension_cutoff) + " Pa");
       break;
     default:
-      t.push_back("Jaumann rate + Modified Cam-Clay (4.5.1), lambda " + num(p_.mcc_lambda) +
-                  ", kappa " + num(p_.mcc_kappa) + ", M " + num(p_.mcc_M) + ", e0 " +
-                  num(p_.mcc_e0));
+      t.push_back("Jaumann rate + Modified Cam-Clay (4.5.1), lambda " + term_number(p_.mcc_lambda) +
+                  ", kappa " + term_number(p_.mcc_kappa) + ", M " + term_number(p_.mcc_M) + ", e0 " +
+                  term_number(p_.mcc_e0));
       break;
   }
   t.push_back("stress divergence, symmetric form (2.59)");
-  t.push_back("Monaghan artificial viscosity a " + num(av_.a) + " b " + num(av_.b) + " k " +
-              num(av_.k) + " (2.60-2.64)");
+  t.push_back("Monaghan artificial viscosity a " + term_number(av_.a) + " b " + term_number(av_.b) + " k " +
+              term_number(av_.k) + " (2.60-2.64)");
   if (as_.epsilon > 0)
-    t.push_back("artificial stress epsilon " + num(as_.epsilon) + ", n 4 (Monaghan 2000)");
+    t.push_back("artificial stress epsilon " + term_number(as_.epsilon) + ", n 4 (Monaghan 2000)");
   t.push_back(p_.wall_stress == "extrapolated"
                   ? "boundary: prescribed velocity per pnbf; walls at rest: stress extrapolated from the material (Adami 2012 / Bui 2021)"
               : p_.wall_stress == "integrated"

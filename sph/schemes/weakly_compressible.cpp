@@ -15,16 +15,6 @@
 
 namespace sph::schemes {
 
-namespace {
-
-std::string num(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-}  // namespace
-
 WeaklyCompressible::WeaklyCompressible(const Parameters& p, const kernels::Kernel2& kernel)
     : p_(p),
       kernel_(kernel),
@@ -44,15 +34,15 @@ WeaklyCompressible::WeaklyCompressible(const Parameters& p, const kernels::Kerne
 std::vector<std::string> WeaklyCompressible::terms() const {
   std::vector<std::string> t = {
       "continuity, rate form (2.55)",
-      "Tait equation of state (6.2), gamma " + num(eos_.gamma) + ", c0 " + num(eos_.c0) +
+      "Tait equation of state (6.2), gamma " + term_number(eos_.gamma) + ", c0 " + term_number(eos_.c0) +
           " m/s" + (p_.sound_speed > 0 ? "" : " (10 sqrt(2 g H) of the column)"),
       "pressure gradient, symmetric form (2.22); walls: extrapolated pressure (Adami 2012)",
       "viscosity: Newtonian (Morris 1997, no-slip walls 2.117-2.120)"};
   if (diffusion_.delta > 0 || p_.density_diffusion > 0)
-    t.push_back("density diffusion delta " + num(p_.density_diffusion) +
+    t.push_back("density diffusion delta " + term_number(p_.density_diffusion) +
                 " (Molteni and Colagrossi 2009, hydrostatic part removed)");
-  if (av_.a > 0) t.push_back("Monaghan artificial viscosity alpha " + num(av_.a) + " (2.60-2.64)");
-  t.push_back("free surface: Shepard sum < " + num(p_.free_surface_beta) + " (output flag only)");
+  if (av_.a > 0) t.push_back("Monaghan artificial viscosity alpha " + term_number(av_.a) + " (2.60-2.64)");
+  t.push_back("free surface: Shepard sum < " + term_number(p_.free_surface_beta) + " (output flag only)");
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
   return t;
 }
