@@ -51,6 +51,7 @@ int body(int argc, char** argv) {
   sph::run::RunOptions opt;
   opt.provenance = sph::io::provenance("dlsph", argc, argv);
   opt.log = cli.has("--quiet") ? nullptr : &std::cerr;
+  opt.warn = &std::cerr;
   sph::run::install_interrupt_handlers();
   const sph::run::RunSummary sum = sph::run::run_simulation(p, s, header, opt);
   // Interrupted: outputs closed and RESTART.DAT written; the shell's status of that signal.

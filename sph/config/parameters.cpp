@@ -45,6 +45,8 @@ std::vector<ParameterField> make_table() {
        kAll, false, INTEGER(substep)},
       {"OUTFLOW", "outflow", "-", "1: material leaving the domain is removed (an open end), 0: stop",
        FieldKind::Integer, kAll, false, INTEGER(outflow)},
+      {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing, EP modes) stops the run",
+       FieldKind::Integer, kEP, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
        FieldKind::Real, kHydro, false, REAL(free_surface_beta)},
       {"XSPH", "xsph", "-", "XSPH factor chi (eq. 2.116), 0 = off", FieldKind::Real, kHydro,
@@ -147,6 +149,7 @@ std::vector<std::string> check_parameters(const Parameters& p) {
              std::to_string(p.spacing) + " m: the kernel would reach too few neighbours (use h >= dx, "
              "smoothing_ratio >= 1; the scenes use 1.0-1.3)");
   need(p.outflow == 0 || p.outflow == 1, "OUTFLOW", "must be 0 or 1");
+  need(p.stop_on_warning == 0 || p.stop_on_warning == 1, "STOPWARN", "must be 0 or 1");
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",
        "unknown kernel '" + p.kernel + "' (known: " + kernels::kernel_names() + ")");

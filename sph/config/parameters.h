@@ -32,6 +32,7 @@ struct Parameters {
   std::string kernel = "bspline";
   long substep = 1;                 // 1: sub-step when dt exceeds the stable bound; 0: stop
   long outflow = 0;                 // 1: material leaving the domain is removed; 0: stop
+  long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115

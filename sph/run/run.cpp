@@ -18,6 +18,7 @@
 #include "sph/output/force_file.h"
 #include "sph/output/move_file.h"
 #include "sph/output/step_file.h"
+#include "sph/run/health_check.h"
 #include "sph/run/interrupt.h"
 
 namespace sph::run {
@@ -110,6 +111,28 @@ void remove_outflow(ParticleSet& s, const std::vector<char>& gone, schemes::Sche
          << " particles left the domain (outflow), " << s.material_count() << " material left\n";
 }
 
+// Warns (on opt.warn) when the particle pairing of a solid run first exceeds the bound and each
+// time it doubles; with STOPWARN 1 the warning stops the run.
+void health_check(const ParticleSet& s, const Parameters& p, const RunOptions& opt, long step,
+                  double time, RunSummary& sum, double& last_warned) {
+  const Pairing pr = particle_pairing(s, p.spacing);
+  const double f = pr.fraction();
+  if (f <= kPairingWarnFraction || f < 2.0 * last_warned) return;
+  last_warned = f;
+  ++sum.warnings;
+  char what[400];
+  std::snprintf(what, sizeof what,
+                "%.1f %% of the material particles (%d) have a neighbour closer than dx/2, "
+                "around (%.4g, %.4g) m: particle pairing, the tensile instability; its stresses "
+                "are not to be trusted (raise artificial_stress, 0.3-1.0, Monaghan 2000, or set "
+                "gradient_correction 1)",
+                100.0 * f, pr.paired, pr.centre.x, pr.centre.y);
+  if (p.stop_on_warning) throw NumericalError(step, time, -1, std::string(what) + " [STOPWARN 1]");
+  char buf[480];
+  std::snprintf(buf, sizeof buf, "warning: step %ld (t = %.4g s): %s", step, time, what);
+  if (opt.warn) *opt.warn << opt.caller << ": " << buf << "\n" << std::flush;
+}
+
 }  // namespace
 
 RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHeader& start,
@@ -172,6 +195,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   double particle_steps = 0.0;
   std::vector<char> gone;
   std::string stop_note;
+  double last_warned = 0.0;  // pairing fraction of the last warning
   try {
     for (long k = 1; k <= p.steps; ++k) {
       const schemes::StepBound bound = scheme->stable_step(s);
@@ -277,6 +301,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
           throw NumericalError(step, time, -1, "every material particle has left the domain");
       }
       if (k % p.output_every == 0 || k == p.steps) {
+        if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
         move.write_frame(s, step, time);
         stepf.write(s, step, time);
         if (force && force_time > 0) {
@@ -340,10 +365,11 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
                   "solver iterations/step %.1f  implicit viscous steps %ld  wall corrections %ld  "
-                  "frames %d  peak memory %.1f MiB  step/bound %.3f\n",
+                  "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations, sum.implicit_steps,
-                  sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio);
+                  sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
+                  sum.warnings);
     *log << line;
     if (p.outflow)
       *log << "outflow: " << sum.outflow_particles << " particles left the domain, "

@@ -18,6 +18,7 @@ struct RunOptions {
   std::string dir = ".";          // where outputs go
   std::string provenance;
   std::ostream* log = nullptr;    // progress and summary (stderr); null = silent
+  std::ostream* warn = nullptr;   // health warnings (stderr, also when quiet); null = none
   bool write_restart = true;
 };
 
@@ -34,7 +35,8 @@ struct RunSummary {
   // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
   // step is sub-stepped, and its rest split again, whenever the bound falls below it.
   double worst_step_ratio = 0.0;
-  int interrupted_by = 0;       // SIGINT / SIGTERM that ended the run early, 0 if none
+  int interrupted_by = 0;
+  int warnings = 0;             // health warnings issued       // SIGINT / SIGTERM that ended the run early, 0 if none
   long wall_corrections = 0;
   int particles = 0;
   std::size_t particle_bytes = 0;

@@ -52,6 +52,7 @@ sph::Parameters distinct(sph::Mode mode) {
   p.continuity = 2;
   p.substep = 0;
   p.outflow = 1;
+  p.stop_on_warning = 1;
   p.scheme = "weakly-compressible";
   p.wall_stress = "extrapolated";
   p.sound_speed = 31.25;
