@@ -1,7 +1,9 @@
 // dlsph: FC.DAT (or a restart state) + 2.dat -> STEP.DAT, MOVE.MGF, FORCE.DAT (book 3.1,
 // dlsph.exe). Progress on stderr; nothing on stdout.
 #include <boost/filesystem.hpp>
+#include <cmath>
 #include <iostream>
+#include <limits>
 
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
@@ -28,12 +30,15 @@ int body(int argc, char** argv) {
        {"--quiet", "-q", "", "no progress lines"}},
       0);
   if (!cli.parse(argc, argv)) return 0;
-  const long steps = cli.get_long("--steps", -1);
-  const double dt = cli.get_double("--dt", -1.0);
-  const long nout = cli.get_long("--output-every", -1);
-  if (cli.has("--steps") && steps < 0) cli.problem("--steps: must not be negative");
-  if (cli.has("--dt") && !(dt > 0)) cli.problem("--dt: must be positive");
-  if (cli.has("--output-every") && nout < 1) cli.problem("--output-every: must be at least 1");
+  // A value that is not a number is reported by the getter (and left at the fallback, which
+  // the range checks below then skip): one message per bad option.
+  constexpr long kUnset = std::numeric_limits<long>::min();
+  const long steps = cli.get_long("--steps", kUnset);
+  const double dt = cli.get_double("--dt", std::numeric_limits<double>::quiet_NaN());
+  const long nout = cli.get_long("--output-every", kUnset);
+  if (steps != kUnset && steps < 0) cli.problem("--steps: must not be negative");
+  if (!std::isnan(dt) && !(dt > 0)) cli.problem("--dt: must be positive");
+  if (nout != kUnset && nout < 1) cli.problem("--output-every: must be at least 1");
   cli.finish();
   const std::string work = cli.get("-C", ".");
   if (work != ".") boost::filesystem::current_path(work);

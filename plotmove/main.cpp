@@ -82,6 +82,7 @@ int run(int argc, char** argv) {
     throw UsageError("-C " + o.dir + ": " + std::strerror(errno));
   // Fail before the long pass over the file when the pictures cannot be made anyway.
   if (!o.script_only) plot::require_gnuplot();
+  plot::require_regular_file(o.file);
 
   const std::string outdir = o.outdir.empty() ? plot::sibling_folder(o.file, "frames") : o.outdir;
   std::cerr << "plotmove: reading " << o.file << "\n";

@@ -84,6 +84,8 @@ int run(int argc, char** argv) {
   if (!o.dir.empty() && ::chdir(o.dir.c_str()) != 0)
     throw UsageError("-C " + o.dir + ": " + std::strerror(errno));
   if (!o.script_only) plot::require_gnuplot();
+  plot::require_regular_file(o.file);
+  if (!o.force.empty()) plot::require_regular_file(o.force);
 
   const std::string outdir = o.outdir.empty() ? plot::sibling_folder(o.file, "plots") : o.outdir;
   std::vector<plot::CurvePlot> plots;

@@ -11,4 +11,9 @@ std::string path_from(const std::string& dir, const std::string& target);
 // `folder` next to `file` ('frames' for 'run/MOVE.MGF' gives 'run/frames').
 std::string sibling_folder(const std::string& file, const std::string& folder);
 
+// Throws UsageError unless `path` is a regular file: gnuplot reads a table again for every
+// picture, which a pipe or a terminal (cat MOVE.MGF | plotmove /dev/stdin) cannot give; the
+// pictures would come out empty while the tool reported success.
+void require_regular_file(const std::string& path);
+
 }  // namespace sph::plot

@@ -74,6 +74,16 @@ expect_error 1 "neg.txt:2: field 'density': density must be positive" "$B/discre
 printf 'mode water\ndensity 1000\nsteps 1\ndt 1e-3\nspacing 0.01\nsmoothing_ratio 0.1\nmaterial 1\n0 0\n1 0\n1 1\n0 1\nend\n' > "$W/h.txt"
 expect_error 1 "h.txt:6: field 'smoothing_ratio': smoothing length .* is below the spacing" "$B/discretize" "$W/h.txt" -o "$W/h"
 
+# One message per bad option: '1e3' is not an integer, and nothing else about --steps.
+expect_error 2 "steps: '1e3' is not an integer" "$B/dlsph" -C "$W" --steps 1e3
+grep -q "must not be negative" "$W/err" && fail "a second, wrong message for --steps 1e3"
+# The plot tools refuse a pipe (they used to draw empty frames and report success).
+cp "$S/reference/dambreak/STEP.DAT" "$W/STEP.copy"
+set +e; cat "$W/STEP.copy" | "$B/plotstep" /dev/stdin --script-only 2>"$W/err" >/dev/null; rc=$?; set -e
+[ "$rc" = 2 ] && grep -q "not a regular file" "$W/err" || fail "plotstep took a pipe: $rc $(cat "$W/err")"
+set +e; cat "$S/reference/dambreak/MOVE.MGF" | "$B/plotmove" /dev/stdin --script-only -o "$W/fr" 2>"$W/err" >/dev/null; rc=$?; set -e
+[ "$rc" = 2 ] && grep -q "not a regular file" "$W/err" || fail "plotmove took a pipe: $rc $(cat "$W/err")"
+
 # validate: an n^2 without stored data is refused rather than compared with the n^2 = 2 series.
 expect_error 2 "only the n^2 = 2 series" "$B/validate" martin-moyce "$W" --n2 1
 
