@@ -22,10 +22,10 @@ int body(int argc, char** argv) {
       "Advances the state of FC.DAT with the parameters of 2.dat and writes MOVE.MGF,\n"
       "STEP.DAT, FORCE.DAT (when the scene has force gauges) and RESTART.DAT.",
       {{"-C", "", "DIR", "work in DIR (default: the current directory)"},
-       {"--steps", "", "N", "total steps (overrides NSTEP of 2.dat)"},
+       {"--steps", "", "N", "steps to run (overrides NSTEP of 2.dat; after --restart, the steps beyond the restart state)"},
        {"--dt", "", "DT", "time interval [s] (overrides DT of 2.dat)"},
        {"--output-every", "", "N", "steps between file outputs (overrides NOUT)"},
-       {"--restart", "", "FILE", "start from a state written by dlsph (e.g. RESTART.DAT)"},
+       {"--restart", "", "FILE", "start from a state written by dlsph (e.g. RESTART.DAT) and append to the outputs"},
        {"--no-substep", "", "", "stop instead of sub-stepping when DT is unstable"},
        {"--quiet", "-q", "", "no progress lines"}},
       0);
@@ -57,6 +57,10 @@ int body(int argc, char** argv) {
   opt.provenance = sph::io::provenance("dlsph", argc, argv);
   opt.log = cli.has("--quiet") ? nullptr : &std::cerr;
   opt.warn = &std::cerr;
+  // A restart continues the earlier tables when they are there (kill + restart ends with the
+  // tables of an unbroken run); in a fresh folder it starts new ones.
+  opt.append = cli.has("--restart") && boost::filesystem::exists("MOVE.MGF") &&
+               boost::filesystem::exists("STEP.DAT");
   sph::run::install_interrupt_handlers();
   const sph::run::RunSummary sum = sph::run::run_simulation(p, s, header, opt);
   // Interrupted: outputs closed and RESTART.DAT written; the shell's status of that signal.

@@ -2,13 +2,20 @@
 
 #include <cstdio>
 
+#include "sph/output/resume.h"
+
 namespace sph::output {
 
 ForceFile::ForceFile(const std::string& path, const std::vector<std::string>& gauges,
-                     const std::string& provenance)
+                     const std::string& provenance, long resume_step)
     : file_(path) {
+  const std::string columns = "# columns: step time[s] gauge fx[N/m] fy[N/m]";
   std::ostream& os = file_.stream();
-  os << "# " << provenance << "\n# columns: step time[s] gauge fx[N/m] fy[N/m]\n";
+  if (resume_step >= 0) {
+    copy_before_step(path, columns, resume_step, os);
+    return;
+  }
+  os << "# " << provenance << "\n" << columns << "\n";
   for (std::size_t k = 0; k < gauges.size(); ++k) os << "# gauge " << k + 1 << " " << gauges[k] << "\n";
 }
 

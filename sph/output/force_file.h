@@ -14,8 +14,9 @@ namespace sph::output {
 
 class ForceFile {
  public:
+  // resume_step >= 0: continue the file at `path` from that step (output/resume.h).
   ForceFile(const std::string& path, const std::vector<std::string>& gauges,
-            const std::string& provenance);
+            const std::string& provenance, long resume_step = -1);
   void write(long step, double time, const std::vector<Vec2>& force);
   void commit(const std::string& note = "");
 

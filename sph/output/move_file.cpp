@@ -2,15 +2,21 @@
 
 #include <cstdio>
 
+#include "sph/output/resume.h"
+
 namespace sph::output {
 
-MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& provenance)
+MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& provenance,
+                   long resume_step)
     : file_(path), mode_(mode) {
+  std::string columns = "# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
+  columns += is_hydrodynamic(mode) ? " free[-]" : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
   std::ostream& os = file_.stream();
-  os << "# " << provenance << "\n# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
-  if (is_hydrodynamic(mode)) os << " free[-]";
-  else os << " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
-  os << "\n";
+  if (resume_step >= 0) {
+    frames_ = copy_before_step(path, columns, resume_step, os);
+    return;
+  }
+  os << "# " << provenance << "\n" << columns << "\n";
 }
 
 void MoveFile::write_frame(const ParticleSet& s, long step, double time) {

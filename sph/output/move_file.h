@@ -15,7 +15,10 @@ namespace sph::output {
 
 class MoveFile {
  public:
-  MoveFile(const std::string& path, Mode mode, const std::string& provenance);
+  // resume_step >= 0: continue the file at `path` from that step (an earlier run's frames
+  // before it are kept, numbering goes on; output/resume.h).
+  MoveFile(const std::string& path, Mode mode, const std::string& provenance,
+           long resume_step = -1);
   void write_frame(const ParticleSet& s, long step, double time);
   // Appends a closing note (e.g. why the run stopped) and renames the file into place.
   void commit(const std::string& note = "");

@@ -2,16 +2,21 @@
 
 #include <cstdio>
 
+#include "sph/output/resume.h"
+
 namespace sph::output {
 
 StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>& tracks,
-                   std::vector<int> index, const std::string& provenance)
+                   std::vector<int> index, const std::string& provenance, long resume_step)
     : file_(path), mode_(mode), index_(std::move(index)) {
+  std::string columns = "# columns: step time[s] id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa]";
+  if (is_elastoplastic(mode)) columns += " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] exx[-] eyy[-] exy[-] epsp[-]";
   std::ostream& os = file_.stream();
-  os << "# " << provenance
-     << "\n# columns: step time[s] id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa]";
-  if (is_elastoplastic(mode)) os << " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] exx[-] eyy[-] exy[-] epsp[-]";
-  os << "\n";
+  if (resume_step >= 0) {
+    copy_before_step(path, columns, resume_step, os);
+    return;
+  }
+  os << "# " << provenance << "\n" << columns << "\n";
   for (const Track& t : tracks) os << "# track " << t.id << " " << t.label << "\n";
 }
 

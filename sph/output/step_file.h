@@ -15,8 +15,9 @@ namespace sph::output {
 class StepFile {
  public:
   // `index` maps each track to its particle index in the set.
+  // resume_step >= 0: continue the file at `path` from that step (output/resume.h).
   StepFile(const std::string& path, Mode mode, const std::vector<Track>& tracks,
-           std::vector<int> index, const std::string& provenance);
+           std::vector<int> index, const std::string& provenance, long resume_step = -1);
   void write(const ParticleSet& s, long step, double time);
   // After particles left the set (outflow): the new index of each track, -1 when its particle
   // is gone (its rows stop).

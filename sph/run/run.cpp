@@ -175,10 +175,14 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
     track_index.push_back(found);
   }
 
-  output::MoveFile move(join(opt.dir, "MOVE.MGF"), p.mode, opt.provenance);
-  output::StepFile stepf(join(opt.dir, "STEP.DAT"), p.mode, p.tracks, track_index, opt.provenance);
+  // Appending after a restart: the earlier tables are kept up to the restart step.
+  const long resume = opt.append ? start.step : -1;
+  output::MoveFile move(join(opt.dir, "MOVE.MGF"), p.mode, opt.provenance, resume);
+  output::StepFile stepf(join(opt.dir, "STEP.DAT"), p.mode, p.tracks, track_index, opt.provenance,
+                         resume);
   std::optional<output::ForceFile> force;
-  if (!p.gauges.empty()) force.emplace(join(opt.dir, "FORCE.DAT"), p.gauges, opt.provenance);
+  if (!p.gauges.empty())
+    force.emplace(join(opt.dir, "FORCE.DAT"), p.gauges, opt.provenance, resume);
   // FORCE.DAT holds the mean gauge force over each output interval, as a load cell reads it:
   // the force of a single step carries the projection's step-to-step pressure noise (one
   // sample in 20 steps put a resting tank's side-wall force 4 % off its mean).
@@ -187,8 +191,12 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
 
   long step = start.step;
   double time = start.time;
-  move.write_frame(s, step, time);
-  stepf.write(s, step, time);
+  // The frame of the start; an appended run has it only when its step is an output step (the
+  // frames follow the absolute step count, so that a resumed run writes those of an unbroken one).
+  if (!opt.append || step % p.output_every == 0) {
+    move.write_frame(s, step, time);
+    stepf.write(s, step, time);
+  }
 
   const auto t0 = clock::now();
   long solver_its = 0, solver_calls = 0, last_nsub = 1;
@@ -300,7 +308,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         if (s.material_count() == 0)
           throw NumericalError(step, time, -1, "every material particle has left the domain");
       }
-      if (k % p.output_every == 0 || k == p.steps) {
+      if (step % p.output_every == 0 || k == p.steps) {
         if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
         move.write_frame(s, step, time);
         stepf.write(s, step, time);
@@ -312,7 +320,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         }
       }
       if (const int sig = pending_interrupt()) {
-        if (!(k % p.output_every == 0 || k == p.steps)) {
+        if (!(step % p.output_every == 0 || k == p.steps)) {
           move.write_frame(s, step, time);
           stepf.write(s, step, time);
         }

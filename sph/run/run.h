@@ -20,6 +20,9 @@ struct RunOptions {
   std::ostream* log = nullptr;    // progress and summary (stderr); null = silent
   std::ostream* warn = nullptr;   // health warnings (stderr, also when quiet); null = none
   bool write_restart = true;
+  // A restart that continues the earlier run's MOVE.MGF, STEP.DAT and FORCE.DAT (their frames
+  // and rows before the restart step are kept) instead of starting new ones.
+  bool append = false;
 };
 
 struct RunSummary {

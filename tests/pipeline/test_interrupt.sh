@@ -3,7 +3,8 @@
 # dlsph writes that step's frame, closes MOVE.MGF and STEP.DAT with a note naming the signal
 # and the step, writes RESTART.DAT for that step, leaves no temporary file, and exits with the
 # shell's status of the signal (130, 143). Resumed from RESTART.DAT for the remaining steps, the
-# run ends in the state of an unbroken run.
+# run appends to its MOVE.MGF and STEP.DAT and ends with the state and the tables of an
+# unbroken run: the same frames, numbered the same, and byte-identical data lines.
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-interrupt.XXXXXX")
@@ -41,4 +42,10 @@ mv "$W/cut/RESTART.DAT" "$W/cut/CUT.DAT"
 head -2 "$W/cut/RESTART.DAT" | grep -q "state: step $total " || fail "the resumed run did not end at step $total"
 printf '* 1e-9 0\nvx 1e-7 0\nvy 1e-7 0\np 1e-3 1e-6\nrho 1e-6 0\n' > "$W/tol"
 "$B/compare" "$W/whole/RESTART.DAT" "$W/cut/RESTART.DAT" --tolerance "$W/tol"
+for f in MOVE.MGF STEP.DAT; do
+  # Every line but the command line of the run that made it.
+  grep -v '^# dlsph (' "$W/whole/$f" > "$W/a"; grep -v '^# dlsph (' "$W/cut/$f" > "$W/b"
+  cmp -s "$W/a" "$W/b" || fail "$f of the interrupted and resumed run differs from the unbroken one: $(diff "$W/a" "$W/b" | head -4)"
+done
+echo "MOVE.MGF ($(grep -c '^# frame' "$W/cut/MOVE.MGF") frames) and STEP.DAT equal the unbroken run's"
 echo "interrupt: ok"
