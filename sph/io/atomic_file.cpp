@@ -1,6 +1,10 @@
 #include "sph/io/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <string>
 
 #include <boost/filesystem.hpp>
 #include <locale>
@@ -16,10 +20,34 @@ void configure_stream(std::ostream& os) {
   os.precision(9);
 }
 
+namespace {
+
+// Removes the temporary files '.NAME.tmp.PID' of `target` left by processes that no longer
+// run (a run killed by SIGKILL or a power cut); those of a live process are left alone.
+void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
+  const std::string prefix = "." + name + ".tmp.";
+  boost::system::error_code ec;
+  for (fs::directory_iterator it(dir.empty() ? fs::path(".") : dir, ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string f = it->path().filename().string();
+    if (f.rfind(prefix, 0) != 0) continue;
+    const std::string pid_text = f.substr(prefix.size());
+    if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long pid = std::stol(pid_text);
+    if (pid == static_cast<long>(::getpid())) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours
+    boost::system::error_code rm;
+    fs::remove(it->path(), rm);
+  }
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   fs::path target(path);
   fs::path dir = target.parent_path();
   if (!dir.empty() && !fs::exists(dir)) fs::create_directories(dir);
+  remove_stale_temporaries(dir, target.filename().string());
   temp_ = (dir / fs::path("." + target.filename().string() + ".tmp." +
                           std::to_string(static_cast<long>(::getpid()))))
               .string();

@@ -51,3 +51,20 @@ TEST(AtomicFile, CommitReplacesAndUncommittedKeepsOld) {
   }
   EXPECT_EQ(slurp(dir.file("a/b/c.dat")), "x");
 }
+
+TEST(AtomicFile, RemovesTheTemporariesOfDeadProcessesOnly) {
+  sph::test::ScratchDir dir;
+  // PID 1 is alive (init); a PID above the kernel's pid_max never is.
+  const std::string dead = dir.file(".OUT.DAT.tmp.2147483000");
+  const std::string alive = dir.file(".OUT.DAT.tmp.1");
+  const std::string other = dir.file(".OTHER.DAT.tmp.2147483000");
+  for (const std::string& f : {dead, alive, other}) std::ofstream(f) << "partial frame\n";
+  {
+    sph::io::AtomicFile out(dir.file("OUT.DAT"));
+    out.stream() << "x\n";
+    out.commit();
+  }
+  EXPECT_FALSE(boost::filesystem::exists(dead));
+  EXPECT_TRUE(boost::filesystem::exists(alive));
+  EXPECT_TRUE(boost::filesystem::exists(other));  // another file's temporaries are not touched
+}
