@@ -111,6 +111,21 @@ void remove_outflow(ParticleSet& s, const std::vector<char>& gone, schemes::Sche
          << " particles left the domain (outflow), " << s.material_count() << " material left\n";
 }
 
+// The number of equal sub-steps that keep `interval` within the stable bound b (1 when it
+// fits), after `taken` sub-steps of the same DT; throws when a DT would need more than 1e5.
+long substeps_for(double interval, const schemes::StepBound& b, long taken, double dt, long step,
+                  double time) {
+  if (interval <= b.dt) return 1;
+  const long n = static_cast<long>(std::ceil(interval / b.dt));
+  if (taken + n > 100000) {
+    std::ostringstream os;
+    os << "the stable step " << b.dt << " s (" << b.limit << ") needs " << taken + n
+       << " sub-steps of DT = " << dt << " s; the state is running away";
+    throw NumericalError(step, time, -1, os.str());
+  }
+  return n;
+}
+
 // Warns (on opt.warn) when the particle pairing of a solid run first exceeds the bound and each
 // time it doubles; with STOPWARN 1 the warning stops the run.
 void health_check(const ParticleSet& s, const Parameters& p, const RunOptions& opt, long step,
@@ -194,6 +209,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   // The frame of the start; an appended run has it only when its step is an output step (the
   // frames follow the absolute step count, so that a resumed run writes those of an unbroken one).
   if (!opt.append || step % p.output_every == 0) {
+    scheme->prepare_output(s);
     move.write_frame(s, step, time);
     stepf.write(s, step, time);
   }
@@ -207,22 +223,13 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   try {
     for (long k = 1; k <= p.steps; ++k) {
       const schemes::StepBound bound = scheme->stable_step(s);
-      long nsub = 1;
-      if (p.dt > bound.dt) {
-        if (!p.substep) {
-          std::ostringstream os;
-          os << "DT = " << p.dt << " s exceeds the stable step " << bound.dt << " s (" << bound.limit
-             << ", eq. 2.108); reduce DT or set SUBSTEP 1 to sub-step";
-          throw NumericalError(step, time, -1, os.str());
-        }
-        nsub = static_cast<long>(std::ceil(p.dt / bound.dt));
-        if (nsub > 100000) {
-          std::ostringstream os;
-          os << "the stable step " << bound.dt << " s (" << bound.limit << ") needs " << nsub
-             << " sub-steps of DT = " << p.dt << " s; the state is running away";
-          throw NumericalError(step, time, -1, os.str());
-        }
+      if (p.dt > bound.dt && !p.substep) {
+        std::ostringstream os;
+        os << "DT = " << p.dt << " s exceeds the stable step " << bound.dt << " s (" << bound.limit
+           << ", eq. 2.108); reduce DT or set SUBSTEP 1 to sub-step";
+        throw NumericalError(step, time, -1, os.str());
       }
+      long nsub = substeps_for(p.dt, bound, 0, p.dt, step, time);
       if (log && nsub != last_nsub) {
         if (nsub > 1)
           *log << opt.caller << ": step " << step + 1 << ": DT " << p.dt << " s exceeds the stable step "
@@ -255,24 +262,13 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         ++solver_calls;
         sum.wall_corrections += rep.wall_corrections;
         sum.implicit_steps += rep.implicit_iterations > 0;
+        // (nsub > 1 implies SUBSTEP 1: a single step was checked against the bound above.)
         if (nsub > 1 && q + 1 < nsub) {
           const schemes::StepBound now = scheme->stable_step(s);
           bound_dt = now.dt;
           if (h > now.dt) {
-            if (!p.substep) {
-              std::ostringstream os;
-              os << "the stable step fell to " << now.dt << " s (" << now.limit
-                 << ") within the step; reduce DT";
-              throw NumericalError(step + 1, time + done, -1, os.str());
-            }
             const double left = p.dt - done;
-            const long more = static_cast<long>(std::ceil(left / now.dt));
-            if (taken + more > 100000) {
-              std::ostringstream os;
-              os << "the stable step " << now.dt << " s (" << now.limit << ") needs more than "
-                 << 100000 << " sub-steps of DT = " << p.dt << " s; the state is running away";
-              throw NumericalError(step + 1, time + done, -1, os.str());
-            }
+            const long more = substeps_for(left, now, taken, p.dt, step + 1, time + done);
             h = left / static_cast<double>(more);
             nsub = q + 1 + more;
           }
@@ -308,8 +304,10 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         if (s.material_count() == 0)
           throw NumericalError(step, time, -1, "every material particle has left the domain");
       }
-      if (step % p.output_every == 0 || k == p.steps) {
+      const bool output_step = step % p.output_every == 0 || k == p.steps;
+      if (output_step) {
         if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
+        scheme->prepare_output(s);
         move.write_frame(s, step, time);
         stepf.write(s, step, time);
         if (force && force_time > 0) {
@@ -320,7 +318,8 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         }
       }
       if (const int sig = pending_interrupt()) {
-        if (!(step % p.output_every == 0 || k == p.steps)) {
+        if (!output_step) {
+          scheme->prepare_output(s);
           move.write_frame(s, step, time);
           stepf.write(s, step, time);
         }

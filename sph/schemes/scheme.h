@@ -41,6 +41,9 @@ class Scheme {
   virtual StepBound stable_step(const ParticleSet& s) const = 0;
   // Advances s by dt; throws NumericalError when the state cannot be advanced.
   virtual void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) = 0;
+  // Called before a frame is written: fields only the output reads (e.g. a free-surface flag
+  // that no term uses) are set here rather than every step.
+  virtual void prepare_output(ParticleSet&) {}
   // The force the material exerted on each gauge in the last step [N/m], gauge k at k-1.
   virtual const std::vector<Vec2>& gauge_forces() const = 0;
 };

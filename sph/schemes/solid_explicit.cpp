@@ -120,15 +120,15 @@ void SolidExplicit::prepare(ParticleSet& s) {
   // wall stress from the material; an elastic body is bonded to its supports (a clamped plate:
   // the integrated wall stress clamps it, the extrapolated one let the period grow by 2.3 %),
   // and a driven frame drags the material by its own stress.
-  const bool extrapolate = p_.wall_stress == "extrapolated" ||
-                           (p_.wall_stress == "auto" && walls_at_rest && p_.mode != Mode::Elastic);
+  extrapolate_ = p_.wall_stress == "extrapolated" ||
+                 (p_.wall_stress == "auto" && walls_at_rest && p_.mode != Mode::Elastic);
   extrapolated_.assign(n, 0);
-  if (extrapolate)
+  if (extrapolate_)
     for (int i = 0; i < n; ++i) extrapolated_[i] = s.is_boundary(i);
   verlet_.invalidate();
   build_pairs(s);
   effective_density(s, p_.density, rho_eff_);
-  if (extrapolate) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
+  if (extrapolate_) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
   physics::boundary_presented_velocity(s, pairs_, rho_eff_, s.v, v_prescribed_, v_seen_);
   update_wave_speed(s);
   acceleration(s);
@@ -259,7 +259,7 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
     plastic += yielded;
   }
   report.plastic = plastic;
-  physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
+  if (extrapolate_) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
 }
 
 void SolidExplicit::acceleration(ParticleSet& s) {

@@ -65,6 +65,7 @@ class SolidExplicit : public Scheme {
   neighbors::PairList pairs_;
   std::vector<char> active_, boundary_, corrected_;   // material particles; boundary particles
   std::vector<char> extrapolated_;                    // walls whose stress is extrapolated
+  bool extrapolate_ = false;                          // some are
   std::vector<Vec2> v_prescribed_, v_seen_, acc_, xn_;
   std::vector<double> rho_eff_, drho_, c_;
   std::vector<physics::VelocityGradient> L_;

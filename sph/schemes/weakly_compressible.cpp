@@ -38,7 +38,7 @@ std::vector<std::string> WeaklyCompressible::terms() const {
           " m/s" + (p_.sound_speed > 0 ? "" : " (10 sqrt(2 g H) of the column)"),
       "pressure gradient, symmetric form (2.22); walls: extrapolated pressure (Adami 2012)",
       "viscosity: Newtonian (Morris 1997, no-slip walls 2.117-2.120)"};
-  if (diffusion_.delta > 0 || p_.density_diffusion > 0)
+  if (p_.density_diffusion > 0)
     t.push_back("density diffusion delta " + term_number(p_.density_diffusion) +
                 " (Molteni and Colagrossi 2009, hydrostatic part removed)");
   if (av_.a > 0) t.push_back("Monaghan artificial viscosity alpha " + term_number(av_.a) + " (2.60-2.64)");
@@ -63,7 +63,7 @@ void WeaklyCompressible::prepare(ParticleSet& s) {
   c_.assign(n, eos_.c0);
   verlet_.invalidate();
   build_pairs(s);
-  accelerations(s, nullptr);
+  accelerations(s);
 }
 
 StepBound WeaklyCompressible::stable_step(const ParticleSet& s) const {
@@ -85,7 +85,7 @@ void WeaklyCompressible::density_rate(const ParticleSet& s) {
   if (diffusion_.delta > 0) physics::add_density_diffusion(diffusion_, s, pairs_, s.rho, drho_);
 }
 
-void WeaklyCompressible::accelerations(ParticleSet& s, StepReport* report) {
+void WeaklyCompressible::accelerations(ParticleSet& s) {
   const int n = s.size();
   for (int i = 0; i < n; ++i)
     if (!s.is_boundary(i)) s.p[i] = physics::tait_pressure(eos_, s.rho[i]);
@@ -105,10 +105,11 @@ void WeaklyCompressible::accelerations(ParticleSet& s, StepReport* report) {
     acc_[i] += g_;
   }
   max_acc_ = amax;
+}
 
-  // The free-surface flag of MOVE.MGF: a material particle whose support is not full.
-  int surface = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface) if (n >= kParallelMinParticles)
+void WeaklyCompressible::prepare_output(ParticleSet& s) {
+  const int n = s.size();
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) {
       s.free_surface[i] = 0;
@@ -118,13 +119,11 @@ void WeaklyCompressible::accelerations(ParticleSet& s, StepReport* report) {
     for (int k = pairs_.offset[i]; k < pairs_.offset[i + 1]; ++k)
       sum += pairs_.W[k] * s.m[pairs_.j[k]] / s.rho[pairs_.j[k]];
     s.free_surface[i] = sum < p_.free_surface_beta;
-    surface += s.free_surface[i];
   }
-  if (report) report->free_surface = surface;
 }
 
 void WeaklyCompressible::advance(ParticleSet& s, double dt, long step, double time,
-                                 StepReport& report) {
+                                 StepReport& /*report: no solver, no surface count*/) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("weakly compressible: prepare first");
   // Kick and drift (2.122, 2.121); the walls move with their prescribed velocity.
@@ -140,7 +139,7 @@ void WeaklyCompressible::advance(ParticleSet& s, double dt, long step, double ti
   density_rate(s);
   for (int i = 0; i < n; ++i)
     if (active_[i]) s.rho[i] += drho_[i] * dt;
-  accelerations(s, &report);
+  accelerations(s);
   // Second kick (2.123).
   for (int i = 0; i < n; ++i) {
     if (!active_[i]) continue;

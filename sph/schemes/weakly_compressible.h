@@ -36,6 +36,8 @@ class WeaklyCompressible : public Scheme {
   void prepare(ParticleSet& s) override;
   StepBound stable_step(const ParticleSet& s) const override;
   void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) override;
+  // The free-surface flag of MOVE.MGF: a material particle whose Shepard sum is below BETA.
+  void prepare_output(ParticleSet& s) override;
   const std::vector<Vec2>& gauge_forces() const override { return gauge_force_; }
 
   double sound_speed() const { return eos_.c0; }
@@ -45,7 +47,7 @@ class WeaklyCompressible : public Scheme {
   // The density rate of the present configuration and velocities (continuity + diffusion).
   void density_rate(const ParticleSet& s);
   // Pressure (6.2), wall state and accelerations of the present configuration.
-  void accelerations(ParticleSet& s, StepReport* report);
+  void accelerations(ParticleSet& s);
 
   Parameters p_;
   kernels::Kernel2 kernel_;
