@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/config/mode.h"
 
 namespace sph {
@@ -22,7 +22,9 @@ struct Parameters {
   Mode mode = Mode::Water;
   double density = 1000.0;          // rho0 [kg/m3]
   double viscosity = 1.0e-3;        // eta (eta0 for Bingham) [Pa s]
-  double gx = 0.0, gy = -9.8;       // body acceleration [m/s2]
+  long dimension = 2;               // NDIM: 2 (plane strain, x-y, y up) or 3 (x-y-z, z up)
+  double gx = 0.0, gy = -9.8;       // body acceleration [m/s2]; 2D: y is up
+  double gz = 0.0;                  // 3D: z is up (a 3D scene's gravity is gz -9.8)
   long steps = 100;                 // total steps
   double dt = 1.0e-3;               // time interval [s]
   long output_every = 10;           // steps between file outputs
@@ -85,6 +87,11 @@ struct Parameters {
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]
 
   Vec2 gravity() const { return {gx, gy}; }
+  template <int D>
+  Vec<D> gravity() const {
+    if constexpr (D == 2) return {gx, gy};
+    else return {gx, gy, gz};
+  }
 };
 
 enum class FieldKind { Real, Integer, Text };

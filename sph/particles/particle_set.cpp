@@ -2,13 +2,15 @@
 
 namespace sph {
 
-int ParticleSet::material_count() const {
+template <int D>
+int ParticleSetOf<D>::material_count() const {
   int c = 0;
   for (int m : pmat) c += m != 0;
   return c;
 }
 
-void ParticleSet::resize_geometry(int n) {
+template <int D>
+void ParticleSetOf<D>::resize_geometry(int n) {
   id.resize(n);
   pmat.resize(n);
   pnbf.resize(n);
@@ -19,7 +21,8 @@ void ParticleSet::resize_geometry(int n) {
   normal.resize(n);
 }
 
-void ParticleSet::allocate_state(Mode mode) {
+template <int D>
+void ParticleSetOf<D>::allocate_state(Mode mode) {
   const int n = size();
   x0 = x;
   m.assign(n, 0.0);
@@ -52,7 +55,8 @@ void compact(std::vector<T>& a, const std::vector<char>& gone) {
 
 }  // namespace
 
-int ParticleSet::remove(const std::vector<char>& gone) {
+template <int D>
+int ParticleSetOf<D>::remove(const std::vector<char>& gone) {
   const int before = size();
   compact(id, gone);
   compact(pmat, gone);
@@ -74,7 +78,8 @@ int ParticleSet::remove(const std::vector<char>& gone) {
   return before - size();
 }
 
-std::size_t ParticleSet::bytes() const {
+template <int D>
+std::size_t ParticleSetOf<D>::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = b(id) + b(pmat) + b(pnbf) + b(layer) + b(gauge) + b(x) + b(v) +
                       b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface);
@@ -84,5 +89,8 @@ std::size_t ParticleSet::bytes() const {
     total += b(*f);
   return total;
 }
+
+template struct ParticleSetOf<2>;
+template struct ParticleSetOf<3>;
 
 }  // namespace sph

@@ -4,7 +4,7 @@
 // pressure and no stress arrays, a solid scene has stress and strain and no pressure solve.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/config/mode.h"
 
 namespace sph {
@@ -21,19 +21,25 @@ struct StressFields {
   std::vector<double> void_ratio;       // MCC void ratio (EP = 3 only)
 };
 
-struct ParticleSet {
+// D = 2 (plane strain, the book's 2D) or 3. Positions, velocities and wall normals are Vec<D>;
+// the stress fields are the plane-strain components (2D only: a 3D set of a solid mode is
+// refused until the 3D laws land, see docs/architecture.md).
+template <int D>
+struct ParticleSetOf {
+  using V = Vec<D>;
+  static constexpr int kDim = D;
   // From 1.dat
   std::vector<int> id;        // 1-based, as written
   std::vector<int> pmat;      // material; 0 = boundary
   std::vector<int> pnbf;      // Dof flag
   std::vector<int> layer;     // boundary layer: 0 next to the wall line, 1, 2, ... outward
   std::vector<int> gauge;     // force gauge index (1-based), 0 = none
-  std::vector<Vec2> x;        // position [m]
-  std::vector<Vec2> v;        // velocity [m/s]; boundary: the prescribed velocity
-  std::vector<Vec2> normal;   // boundary: unit wall normal pointing into the material
+  std::vector<V> x;           // position [m]
+  std::vector<V> v;           // velocity [m/s]; boundary: the prescribed velocity
+  std::vector<V> normal;      // boundary: unit wall normal pointing into the material
   // Set by fc
-  std::vector<Vec2> x0;       // initial position (for displacements)
-  std::vector<double> m;      // mass per metre of width [kg/m]
+  std::vector<V> x0;          // initial position (for displacements)
+  std::vector<double> m;      // mass per metre of width [kg/m in 2D, kg in 3D]
   std::vector<double> rho;    // density [kg/m3]
   // Hydrodynamic modes
   std::vector<double> p;          // pressure [Pa]
@@ -54,5 +60,11 @@ struct ParticleSet {
   bool has_stress() const { return stress_allocated; }
   std::size_t bytes() const;                // memory held by the arrays
 };
+
+using ParticleSet = ParticleSetOf<2>;
+using ParticleSet3 = ParticleSetOf<3>;
+
+extern template struct ParticleSetOf<2>;
+extern template struct ParticleSetOf<3>;
 
 }  // namespace sph

@@ -4,15 +4,16 @@
 
 namespace sph::physics {
 
-void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairList& pairs,
+template <class V>
+void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairListOf<V>& pairs,
                             const std::vector<double>& m, const std::vector<double>& rho,
-                            const std::vector<Vec2>& v, const std::vector<double>& c,
-                            const std::vector<char>& active, std::vector<Vec2>& acc) {
+                            const std::vector<V>& v, const std::vector<double>& c,
+                            const std::vector<char>& active, std::vector<V>& acc) {
   const int n = pairs.size();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
-    Vec2 a;
+    V a;
     for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
       const int j = pairs.j[k];
       const double pi =
@@ -22,5 +23,14 @@ void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairLi
     acc[i] = acc[i] + a;
   }
 }
+
+template void add_monaghan_viscosity(const MonaghanViscosity&, const neighbors::PairListOf<Vec2>&,
+                                     const std::vector<double>&, const std::vector<double>&,
+                                     const std::vector<Vec2>&, const std::vector<double>&,
+                                     const std::vector<char>&, std::vector<Vec2>&);
+template void add_monaghan_viscosity(const MonaghanViscosity&, const neighbors::PairListOf<Vec3>&,
+                                     const std::vector<double>&, const std::vector<double>&,
+                                     const std::vector<Vec3>&, const std::vector<double>&,
+                                     const std::vector<char>&, std::vector<Vec3>&);
 
 }  // namespace sph::physics

@@ -11,7 +11,7 @@
 // it would resist separation and damp rigid rotation.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 
 namespace sph::physics {
@@ -24,7 +24,8 @@ struct MonaghanViscosity {
 };
 
 // Pi_ij [m2/s2 ... Pa m3/kg] for one pair.
-inline double monaghan_pi(const MonaghanViscosity& av, Vec2 vij, Vec2 xij, double cbar,
+template <class V>
+inline double monaghan_pi(const MonaghanViscosity& av, V vij, V xij, double cbar,
                           double rhobar) {
   const double vx = dot(vij, xij);
   if (vx >= 0.0) return 0.0;
@@ -35,9 +36,10 @@ inline double monaghan_pi(const MonaghanViscosity& av, Vec2 vij, Vec2 xij, doubl
 // acc_i += -sum_j m_j Pi_ij grad_i W_ij for every particle i with active[i] (the others are
 // left alone); c is the signal speed per particle (elastic wave speed), v the velocities the
 // viscosity sees (the prescribed ones for boundary particles).
-void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairList& pairs,
+template <class V>
+void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairListOf<V>& pairs,
                             const std::vector<double>& m, const std::vector<double>& rho,
-                            const std::vector<Vec2>& v, const std::vector<double>& c,
-                            const std::vector<char>& active, std::vector<Vec2>& acc);
+                            const std::vector<V>& v, const std::vector<double>& c,
+                            const std::vector<char>& active, std::vector<V>& acc);
 
 }  // namespace sph::physics

@@ -4,8 +4,9 @@
 
 namespace sph::physics {
 
-void continuity_rate(const neighbors::PairList& pairs, const std::vector<double>& m,
-                     const std::vector<Vec2>& v, std::vector<double>& drho_dt) {
+template <class V>
+void continuity_rate(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
+                     const std::vector<V>& v, std::vector<double>& drho_dt) {
   const int n = pairs.size();
   drho_dt.assign(n, 0.0);
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
@@ -18,5 +19,10 @@ void continuity_rate(const neighbors::PairList& pairs, const std::vector<double>
     drho_dt[i] = s;
   }
 }
+
+template void continuity_rate(const neighbors::PairList&, const std::vector<double>&,
+                              const std::vector<Vec2>&, std::vector<double>&);
+template void continuity_rate(const neighbors::PairList3&, const std::vector<double>&,
+                              const std::vector<Vec3>&, std::vector<double>&);
 
 }  // namespace sph::physics

@@ -5,12 +5,13 @@
 // (free surfaces, the edges of a column) at rho0 as long as the material does not compress.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 
 namespace sph::physics {
 
-void continuity_rate(const neighbors::PairList& pairs, const std::vector<double>& m,
-                     const std::vector<Vec2>& v, std::vector<double>& drho_dt);
+template <class V>
+void continuity_rate(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
+                     const std::vector<V>& v, std::vector<double>& drho_dt);
 
 }  // namespace sph::physics

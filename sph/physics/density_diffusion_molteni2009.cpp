@@ -4,8 +4,9 @@
 
 namespace sph::physics {
 
-void add_density_diffusion(const DensityDiffusion& dd, const ParticleSet& s,
-                           const neighbors::PairList& pl, const std::vector<double>& rho,
+template <int D>
+void add_density_diffusion(const DensityDiffusionOf<D>& dd, const ParticleSetOf<D>& s,
+                           const neighbors::PairListOf<Vec<D>>& pl, const std::vector<double>& rho,
                            std::vector<double>& drho_dt) {
   const int n = s.size();
   const double k = 2.0 * dd.delta * dd.h * dd.c0;
@@ -18,12 +19,19 @@ void add_density_diffusion(const DensityDiffusion& dd, const ParticleSet& s,
     for (int q = pl.offset[i]; q < pl.offset[i + 1]; ++q) {
       const int j = pl.j[q];
       if (s.is_boundary(j)) continue;
-      const Vec2 xji = -pl.rij[q];
+      const Vec<D> xji = -pl.rij[q];
       const double dr = (rho[j] - rho[i]) - hydro * dot(dd.g, xji);
       sum += dr * dot(xji, pl.gradW[q]) / (pl.r[q] * pl.r[q] + eps) * s.m[j] / rho[j];
     }
     drho_dt[i] += k * sum;
   }
 }
+
+template void add_density_diffusion(const DensityDiffusionOf<2>&, const ParticleSetOf<2>&,
+                                    const neighbors::PairListOf<Vec2>&, const std::vector<double>&,
+                                    std::vector<double>&);
+template void add_density_diffusion(const DensityDiffusionOf<3>&, const ParticleSetOf<3>&,
+                                    const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
+                                    std::vector<double>&);
 
 }  // namespace sph::physics

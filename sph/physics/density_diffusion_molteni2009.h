@@ -16,17 +16,21 @@
 
 namespace sph::physics {
 
-struct DensityDiffusion {
+template <int D>
+struct DensityDiffusionOf {
   double delta = 0.1;
   double h = 0.0;      // smoothing length [m]
   double c0 = 0.0;     // sound speed [m/s]
   double rho0 = 1000.0;
-  Vec2 g;              // body acceleration [m/s2], for the hydrostatic part
+  Vec<D> g;            // body acceleration [m/s2], for the hydrostatic part
 };
 
 // drho_dt[i] += D_i for every material particle i.
-void add_density_diffusion(const DensityDiffusion& dd, const ParticleSet& s,
-                           const neighbors::PairList& pairs, const std::vector<double>& rho,
+using DensityDiffusion = DensityDiffusionOf<2>;
+
+template <int D>
+void add_density_diffusion(const DensityDiffusionOf<D>& dd, const ParticleSetOf<D>& s,
+                           const neighbors::PairListOf<Vec<D>>& pairs, const std::vector<double>& rho,
                            std::vector<double>& drho_dt);
 
 }  // namespace sph::physics

@@ -28,6 +28,7 @@ double tait_density(const TaitEOS& eos, double p);
 // from the top of the material to its lowest point reaches, sqrt(2 |g| H) with H the material's
 // extent along g in its initial positions x0 (unchanged by a restart), so that the density
 // varies by about 1 % (Monaghan 1994). At least 1 m/s for a scene without gravity.
-double reference_sound_speed(const ParticleSet& s, Vec2 g);
+template <int D>
+double reference_sound_speed(const ParticleSetOf<D>& s, Vec<D> g);
 
 }  // namespace sph::physics

@@ -12,8 +12,9 @@ namespace sph::physics {
 
 // Sets acc_i for material particles (boundary entries are left untouched); adds the pressure
 // force the material exerts on gauge g to gauge_force[g - 1] if given [N/m].
-void pressure_acceleration(const ParticleSet& s, const neighbors::PairList& pairs,
+template <int D>
+void pressure_acceleration(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
                            const std::vector<double>& rho, const std::vector<double>& p,
-                           std::vector<Vec2>& acc, std::vector<Vec2>* gauge_force);
+                           std::vector<Vec<D>>& acc, std::vector<Vec<D>>* gauge_force);
 
 }  // namespace sph::physics

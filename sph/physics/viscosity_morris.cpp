@@ -6,40 +6,43 @@
 
 namespace sph::physics {
 
-double noslip_factor(const ParticleSet& s, int j, Vec2 x, double dx, double beta_max) {
+template <int D>
+double noslip_factor(const ParticleSetOf<D>& s, int j, Vec<D> x, double dx, double beta_max) {
   const double dA = wall_distance(s, j, x, dx);
   const double dB = wall_depth(s, j, dx);
   if (dA <= 1e-6 * dx) return beta_max;
   return std::min(beta_max, 1.0 + dB / dA);
 }
 
-void add_viscous_acceleration(const ViscosityInput& in, std::vector<Vec2>& acc,
-                              std::vector<Vec2>* gauge_force) {
-  const ParticleSet& s = in.particles;
-  const neighbors::PairList& pl = in.pairs;
+template <int D>
+void add_viscous_acceleration(const ViscosityInputOf<D>& in, std::vector<Vec<D>>& acc,
+                              std::vector<Vec<D>>* gauge_force) {
+  using V = Vec<D>;
+  const ParticleSetOf<D>& s = in.particles;
+  const neighbors::PairListOf<V>& pl = in.pairs;
   const int n = s.size();
   const double eta2 = 0.01 * in.h * in.h;
   const int ngauge = gauge_force ? static_cast<int>(gauge_force->size()) : 0;
-  std::vector<Vec2> gf_total(ngauge);
+  std::vector<V> gf_total(ngauge);
 #pragma omp parallel
   {
-    std::vector<Vec2> gf(ngauge);
+    std::vector<V> gf(ngauge);
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
       if (s.is_boundary(i)) continue;
-      Vec2 a;
+      V a;
       for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
         const int j = pl.j[k];
         if (!in.viscous_walls && s.is_boundary(j)) continue;
         const double f = dot(pl.rij[k], pl.gradW[k]) / (pl.r[k] * pl.r[k] + eta2);
         const double c = s.m[j] * (in.mu[i] + in.mu[j]) / (in.rho[i] * in.rho[j]) * f;
-        Vec2 vij;
+        V vij;
         if (s.is_boundary(j)) {
           vij = (s.v[i] - s.v[j]) * noslip_factor(s, j, s.x[i], in.dx, in.beta_max);
         } else {
           vij = s.v[i] - s.v[j];
         }
-        const Vec2 da = vij * c;
+        const V da = vij * c;
         a += da;
         if (ngauge && s.gauge[j] > 0) gf[s.gauge[j] - 1] -= da * s.m[i];
       }
@@ -50,5 +53,12 @@ void add_viscous_acceleration(const ViscosityInput& in, std::vector<Vec2>& acc,
   }
   for (int g = 0; g < ngauge; ++g) (*gauge_force)[g] += gf_total[g];
 }
+
+template double noslip_factor(const ParticleSetOf<2>&, int, Vec2, double, double);
+template double noslip_factor(const ParticleSetOf<3>&, int, Vec3, double, double);
+template void add_viscous_acceleration(const ViscosityInputOf<2>&, std::vector<Vec2>&,
+                                       std::vector<Vec2>*);
+template void add_viscous_acceleration(const ViscosityInputOf<3>&, std::vector<Vec3>&,
+                                       std::vector<Vec3>*);
 
 }  // namespace sph::physics

@@ -11,9 +11,10 @@
 
 namespace sph::physics {
 
-struct ViscosityInput {
-  const ParticleSet& particles;
-  const neighbors::PairList& pairs;
+template <int D>
+struct ViscosityInputOf {
+  const ParticleSetOf<D>& particles;
+  const neighbors::PairListOf<Vec<D>>& pairs;
   const std::vector<double>& rho;
   const std::vector<double>& mu;      // dynamic viscosity per particle [Pa s]
   double h;
@@ -26,11 +27,15 @@ struct ViscosityInput {
 };
 
 // The no-slip factor beta of eq. 2.120 for material point x against boundary particle j.
-double noslip_factor(const ParticleSet& s, int j, Vec2 x, double dx, double beta_max);
+using ViscosityInput = ViscosityInputOf<2>;
+
+template <int D>
+double noslip_factor(const ParticleSetOf<D>& s, int j, Vec<D> x, double dx, double beta_max);
 
 // Adds the viscous acceleration of every material particle to acc; if gauge_force is given,
 // adds to gauge_force[g - 1] the viscous force the material exerts on gauge g [N/m].
-void add_viscous_acceleration(const ViscosityInput& in, std::vector<Vec2>& acc,
-                              std::vector<Vec2>* gauge_force);
+template <int D>
+void add_viscous_acceleration(const ViscosityInputOf<D>& in, std::vector<Vec<D>>& acc,
+                              std::vector<Vec<D>>* gauge_force);
 
 }  // namespace sph::physics

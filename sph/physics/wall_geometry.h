@@ -7,11 +7,13 @@
 namespace sph::physics {
 
 // d_B: distance of boundary particle j behind the wall line.
-inline double wall_depth(const ParticleSet& s, int j, double dx) {
+template <int D>
+inline double wall_depth(const ParticleSetOf<D>& s, int j, double dx) {
   return (s.layer[j] + 0.5) * dx;
 }
 // d_A: signed distance of point x in front of the wall line of boundary particle j.
-inline double wall_distance(const ParticleSet& s, int j, Vec2 x, double dx) {
+template <int D>
+inline double wall_distance(const ParticleSetOf<D>& s, int j, Vec<D> x, double dx) {
   return dot(x - s.x[j], s.normal[j]) - wall_depth(s, j, dx);
 }
 

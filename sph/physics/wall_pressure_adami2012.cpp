@@ -6,8 +6,9 @@
 
 namespace sph::physics {
 
-void wall_pressure(const ParticleSet& s, const neighbors::PairList& pl, const TaitEOS& eos,
-                   Vec2 g, std::vector<double>& p, std::vector<double>& rho) {
+template <int D>
+void wall_pressure(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl,
+                   const TaitEOS& eos, Vec<D> g, std::vector<double>& p, std::vector<double>& rho) {
   const int n = s.size();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int w = 0; w < n; ++w) {
@@ -23,5 +24,10 @@ void wall_pressure(const ParticleSet& s, const neighbors::PairList& pl, const Ta
     rho[w] = tait_density(eos, p[w]);
   }
 }
+
+template void wall_pressure(const ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                            const TaitEOS&, Vec2, std::vector<double>&, std::vector<double>&);
+template void wall_pressure(const ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                            const TaitEOS&, Vec3, std::vector<double>&, std::vector<double>&);
 
 }  // namespace sph::physics

@@ -16,7 +16,8 @@
 namespace sph::physics {
 
 // Sets p[w] and rho[w] of every boundary particle w; material entries are left alone.
-void wall_pressure(const ParticleSet& s, const neighbors::PairList& pairs, const TaitEOS& eos,
-                   Vec2 g, std::vector<double>& p, std::vector<double>& rho);
+template <int D>
+void wall_pressure(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
+                   const TaitEOS& eos, Vec<D> g, std::vector<double>& p, std::vector<double>& rho);
 
 }  // namespace sph::physics

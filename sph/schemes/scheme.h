@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::schemes {
@@ -30,22 +30,27 @@ struct StepBound {
 // A number as the term lists print it (shortest form of operator<<: 0.1, 5.84e+06).
 std::string term_number(double v);
 
-class Scheme {
+template <int D>
+class SchemeOf {
  public:
-  virtual ~Scheme() = default;
+  using Particles = ParticleSetOf<D>;
+  virtual ~SchemeOf() = default;
   virtual std::string name() const = 0;
   // The terms this scheme evaluates, for the log line at start (what a scene leaves out shows).
   virtual std::vector<std::string> terms() const = 0;
   // Called once before the first step (and after a restart).
-  virtual void prepare(ParticleSet& s) = 0;
-  virtual StepBound stable_step(const ParticleSet& s) const = 0;
+  virtual void prepare(Particles& s) = 0;
+  virtual StepBound stable_step(const Particles& s) const = 0;
   // Advances s by dt; throws NumericalError when the state cannot be advanced.
-  virtual void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) = 0;
+  virtual void advance(Particles& s, double dt, long step, double time, StepReport& report) = 0;
   // Called before a frame is written: fields only the output reads (e.g. a free-surface flag
   // that no term uses) are set here rather than every step.
-  virtual void prepare_output(ParticleSet&) {}
+  virtual void prepare_output(Particles&) {}
   // The force the material exerted on each gauge in the last step [N/m], gauge k at k-1.
-  virtual const std::vector<Vec2>& gauge_forces() const = 0;
+  virtual const std::vector<Vec<D>>& gauge_forces() const = 0;
 };
+
+using Scheme = SchemeOf<2>;
+using Scheme3 = SchemeOf<3>;
 
 }  // namespace sph::schemes

@@ -15,12 +15,13 @@
 
 namespace sph::schemes {
 
-WeaklyCompressible::WeaklyCompressible(const Parameters& p, const kernels::Kernel2& kernel)
+template <int D>
+WeaklyCompressibleOf<D>::WeaklyCompressibleOf(const Parameters& p, const kernels::Kernel<D>& kernel)
     : p_(p),
       kernel_(kernel),
       h_(p.smoothing_length),
       dx_(p.spacing),
-      g_(p.gravity()),
+      g_(p.gravity<D>()),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
   if (!p.weakly_compressible())
@@ -30,8 +31,9 @@ WeaklyCompressible::WeaklyCompressible(const Parameters& p, const kernels::Kerne
   eos_.c0 = p.sound_speed;  // 0: set from the column in prepare()
   av_ = {p.artificial_viscosity, 0.0, 0.01, h_};
 }
+template <int D>
 
-std::vector<std::string> WeaklyCompressible::terms() const {
+std::vector<std::string> WeaklyCompressibleOf<D>::terms() const {
   std::vector<std::string> t = {
       "continuity, rate form (2.55)",
       "Tait equation of state (6.2), gamma " + term_number(eos_.gamma) + ", c0 " + term_number(eos_.c0) +
@@ -46,13 +48,15 @@ std::vector<std::string> WeaklyCompressible::terms() const {
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
   return t;
 }
+template <int D>
 
-void WeaklyCompressible::build_pairs(const ParticleSet& s) {
+void WeaklyCompressibleOf<D>::build_pairs(const Particles& s) {
   verlet_.update(s.x);
   neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
 }
+template <int D>
 
-void WeaklyCompressible::prepare(ParticleSet& s) {
+void WeaklyCompressibleOf<D>::prepare(Particles& s) {
   if (!s.has_pressure()) throw std::logic_error("weakly compressible scheme needs the pressure field");
   if (p_.sound_speed <= 0) eos_.c0 = physics::reference_sound_speed(s, g_);
   diffusion_ = {p_.density_diffusion, h_, eos_.c0, p_.density, g_};
@@ -65,8 +69,9 @@ void WeaklyCompressible::prepare(ParticleSet& s) {
   build_pairs(s);
   accelerations(s);
 }
+template <int D>
 
-StepBound WeaklyCompressible::stable_step(const ParticleSet& s) const {
+StepBound WeaklyCompressibleOf<D>::stable_step(const Particles& s) const {
   double vmax = 0.0;
   for (int i = 0; i < s.size(); ++i)
     if (!s.is_boundary(i)) vmax = std::max(vmax, norm(s.v[i]));
@@ -79,23 +84,25 @@ StepBound WeaklyCompressible::stable_step(const ParticleSet& s) const {
   if (b.limit.rfind("CFL", 0) == 0) b.limit = "sound speed CFL 0.4 h/(c0 + |v|)";
   return b;
 }
+template <int D>
 
-void WeaklyCompressible::density_rate(const ParticleSet& s) {
+void WeaklyCompressibleOf<D>::density_rate(const Particles& s) {
   physics::continuity_rate(pairs_, s.m, s.v, drho_);
   if (diffusion_.delta > 0) physics::add_density_diffusion(diffusion_, s, pairs_, s.rho, drho_);
 }
+template <int D>
 
-void WeaklyCompressible::accelerations(ParticleSet& s) {
+void WeaklyCompressibleOf<D>::accelerations(Particles& s) {
   const int n = s.size();
   for (int i = 0; i < n; ++i)
     if (!s.is_boundary(i)) s.p[i] = physics::tait_pressure(eos_, s.rho[i]);
   physics::wall_pressure(s, pairs_, eos_, g_, s.p, s.rho);
 
-  for (auto& f : gauge_force_) f = Vec2{};
-  std::vector<Vec2>* gauges = gauge_force_.empty() ? nullptr : &gauge_force_;
-  acc_.assign(n, Vec2{});
+  for (auto& f : gauge_force_) f = V{};
+  std::vector<V>* gauges = gauge_force_.empty() ? nullptr : &gauge_force_;
+  acc_.assign(n, V{});
   physics::pressure_acceleration(s, pairs_, s.rho, s.p, acc_, gauges);
-  physics::ViscosityInput vin{s, pairs_, s.rho, mu_, h_, dx_, p_.noslip_beta_max};
+  physics::ViscosityInputOf<D> vin{s, pairs_, s.rho, mu_, h_, dx_, p_.noslip_beta_max};
   if (p_.viscosity > 0) physics::add_viscous_acceleration(vin, acc_, gauges);
   if (av_.a > 0) physics::add_monaghan_viscosity(av_, pairs_, s.m, s.rho, s.v, c_, active_, acc_);
   double amax = 0.0;
@@ -106,8 +113,9 @@ void WeaklyCompressible::accelerations(ParticleSet& s) {
   }
   max_acc_ = amax;
 }
+template <int D>
 
-void WeaklyCompressible::prepare_output(ParticleSet& s) {
+void WeaklyCompressibleOf<D>::prepare_output(Particles& s) {
   const int n = s.size();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
@@ -121,8 +129,9 @@ void WeaklyCompressible::prepare_output(ParticleSet& s) {
     s.free_surface[i] = sum < p_.free_surface_beta;
   }
 }
+template <int D>
 
-void WeaklyCompressible::advance(ParticleSet& s, double dt, long step, double time,
+void WeaklyCompressibleOf<D>::advance(Particles& s, double dt, long step, double time,
                                  StepReport& /*report: no solver, no surface count*/) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("weakly compressible: prepare first");
@@ -154,7 +163,7 @@ void WeaklyCompressible::advance(ParticleSet& s, double dt, long step, double ti
             "least 10 times the largest speed";
       throw NumericalError(step, time + dt, s.id[i], os.str());
     }
-    if (!(std::isfinite(s.rho[i]) && std::isfinite(s.v[i].x) && std::isfinite(s.v[i].y)))
+    if (!(std::isfinite(s.rho[i]) && finite(s.v[i])))
       throw NumericalError(step, time + dt, s.id[i],
                            "non-finite density or velocity in the weakly compressible scheme");
     if (s.rho[i] <= 0.5 * p_.density || s.rho[i] >= 1.5 * p_.density) {
@@ -166,5 +175,8 @@ void WeaklyCompressible::advance(ParticleSet& s, double dt, long step, double ti
     }
   }
 }
+
+template class WeaklyCompressibleOf<2>;
+template class WeaklyCompressibleOf<3>;
 
 }  // namespace sph::schemes

@@ -26,43 +26,51 @@
 
 namespace sph::schemes {
 
-class WeaklyCompressible : public Scheme {
+template <int D>
+class WeaklyCompressibleOf : public SchemeOf<D> {
  public:
-  WeaklyCompressible(const Parameters& p, const kernels::Kernel2& kernel);
+  using V = Vec<D>;
+  using Particles = ParticleSetOf<D>;
+  WeaklyCompressibleOf(const Parameters& p, const kernels::Kernel<D>& kernel);
   std::string name() const override {
     return "weakly compressible, Tait (6.2), velocity Verlet (2.121-2.124)";
   }
   std::vector<std::string> terms() const override;
-  void prepare(ParticleSet& s) override;
-  StepBound stable_step(const ParticleSet& s) const override;
-  void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) override;
+  void prepare(Particles& s) override;
+  StepBound stable_step(const Particles& s) const override;
+  void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   // The free-surface flag of MOVE.MGF: a material particle whose Shepard sum is below BETA.
-  void prepare_output(ParticleSet& s) override;
-  const std::vector<Vec2>& gauge_forces() const override { return gauge_force_; }
+  void prepare_output(Particles& s) override;
+  const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
   double sound_speed() const { return eos_.c0; }
 
  private:
-  void build_pairs(const ParticleSet& s);
+  void build_pairs(const Particles& s);
   // The density rate of the present configuration and velocities (continuity + diffusion).
-  void density_rate(const ParticleSet& s);
+  void density_rate(const Particles& s);
   // Pressure (6.2), wall state and accelerations of the present configuration.
-  void accelerations(ParticleSet& s);
+  void accelerations(Particles& s);
 
   Parameters p_;
-  kernels::Kernel2 kernel_;
+  kernels::Kernel<D> kernel_;
   double h_, dx_;
-  Vec2 g_;
+  V g_;
   physics::TaitEOS eos_;
-  physics::DensityDiffusion diffusion_;
+  physics::DensityDiffusionOf<D> diffusion_;
   physics::MonaghanViscosity av_;
-  neighbors::VerletList verlet_;
-  neighbors::PairList pairs_;
+  neighbors::VerletListOf<V> verlet_;
+  neighbors::PairListOf<V> pairs_;
   std::vector<char> active_;
-  std::vector<Vec2> acc_;
+  std::vector<V> acc_;
   std::vector<double> drho_, mu_, c_;
-  std::vector<Vec2> gauge_force_;
+  std::vector<V> gauge_force_;
   double max_acc_ = 0.0;
 };
+
+using WeaklyCompressible = WeaklyCompressibleOf<2>;
+using WeaklyCompressible3 = WeaklyCompressibleOf<3>;
+extern template class WeaklyCompressibleOf<2>;
+extern template class WeaklyCompressibleOf<3>;
 
 }  // namespace sph::schemes
