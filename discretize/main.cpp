@@ -4,12 +4,29 @@
 
 #include "sph/core/cli.h"
 #include "sph/geometry/discretize.h"
+#include "sph/geometry/extrude.h"
 #include "sph/io/parameters_file.h"
 #include "sph/io/particles_file.h"
 #include "sph/io/provenance.h"
 #include "sph/io/scene_file.h"
 
 namespace {
+
+template <int D>
+void report(const sph::io::Scene& scene, const sph::geometry::DiscretizationOf<D>& d,
+            const std::string& out, const std::string& prov) {
+  sph::io::write_particles(out + "/1.dat", d.particles, prov);
+  sph::io::write_parameters(out + "/2.dat", d.params, prov);
+  std::cerr << "discretize: " << (scene.title.empty() ? scene.path : scene.title) << ": "
+            << (D == 3 ? "3D, " : "") << d.particles.size() << " particles, spacing "
+            << d.params.spacing << " m, h " << d.params.smoothing_length << " m\n";
+
+  for (const auto& mc : d.material_counts)
+    std::cerr << "  material " << mc.first << ": " << mc.second << " particles\n";
+  std::cerr << "  boundary: " << d.boundary_count << " particles\n";
+  for (const sph::Track& t : d.params.tracks)
+    std::cerr << "  track " << t.label << ": particle " << t.id << "\n";
+}
 
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
@@ -29,18 +46,11 @@ int body(int argc, char** argv) {
   if (out != ".") boost::filesystem::create_directories(out);
 
   const sph::io::Scene scene = sph::io::read_scene(cli.positional()[0]);
-  sph::geometry::Discretization d = sph::geometry::discretize(scene);
   const std::string prov = sph::io::provenance("discretize", argc, argv);
-  sph::io::write_particles(out + "/1.dat", d.particles, prov);
-  sph::io::write_parameters(out + "/2.dat", d.params, prov);
-  std::cerr << "discretize: " << (scene.title.empty() ? scene.path : scene.title) << ": "
-            << d.particles.size() << " particles, spacing " << d.params.spacing << " m, h "
-            << d.params.smoothing_length << " m\n";
-  for (const auto& mc : d.material_counts)
-    std::cerr << "  material " << mc.first << ": " << mc.second << " particles\n";
-  std::cerr << "  boundary: " << d.boundary_count << " particles\n";
-  for (const sph::Track& t : d.params.tracks)
-    std::cerr << "  track " << t.label << ": particle " << t.id << "\n";
+  if (scene.params.dimension == 3)
+    report(scene, sph::geometry::discretize3(scene), out, prov);
+  else
+    report(scene, sph::geometry::discretize(scene), out, prov);
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <type_traits>
 
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
@@ -27,6 +28,7 @@ int body(int argc, char** argv) {
        {"--output-every", "", "N", "steps between file outputs (overrides NOUT)"},
        {"--restart", "", "FILE", "start from a state written by dlsph (e.g. RESTART.DAT) and append to the outputs"},
        {"--no-substep", "", "", "stop instead of sub-stepping when DT is unstable"},
+       {"--vtk", "", "", "also write ParaView frames MOVE.pvd + MOVE_NNNNN.vtu (as VTK 1 in 2.dat)"},
        {"--quiet", "-q", "", "no progress lines"}},
       0);
   if (!cli.parse(argc, argv)) return 0;
@@ -48,11 +50,8 @@ int body(int argc, char** argv) {
   if (dt > 0) p.dt = dt;
   if (nout > 0) p.output_every = nout;
   if (cli.has("--no-substep")) p.substep = 0;
+  if (cli.has("--vtk")) p.vtk = 1;
   const std::string state = cli.get("--restart", "FC.DAT");
-  sph::io::StateHeader header;
-  sph::ParticleSet s = sph::io::read_state(state, p.mode, p.particle_count, header,
-                                                 p.outflow == 1);
-  sph::model::check_speeds(s, state, 3);
   sph::run::RunOptions opt;
   opt.provenance = sph::io::provenance("dlsph", argc, argv);
   opt.log = cli.has("--quiet") ? nullptr : &std::cerr;
@@ -62,7 +61,17 @@ int body(int argc, char** argv) {
   opt.append = cli.has("--restart") && boost::filesystem::exists("MOVE.MGF") &&
                boost::filesystem::exists("STEP.DAT");
   sph::run::install_interrupt_handlers();
-  const sph::run::RunSummary sum = sph::run::run_simulation(p, s, header, opt);
+  sph::io::StateHeader header;
+  // The dimension (NDIM of 2.dat) is dispatched once, here.
+  auto run = [&](auto dim) {
+    constexpr int D = decltype(dim)::value;
+    sph::ParticleSetOf<D> s =
+        sph::io::read_state<D>(state, p.mode, p.particle_count, header, p.outflow == 1);
+    sph::model::check_speeds(s, state, 3);
+    return sph::run::run_simulation(p, s, header, opt);
+  };
+  const sph::run::RunSummary sum = p.dimension == 3 ? run(std::integral_constant<int, 3>{})
+                                                    : run(std::integral_constant<int, 2>{});
   // Interrupted: outputs closed and RESTART.DAT written; the shell's status of that signal.
   if (sum.interrupted_by) {
     std::cerr << "dlsph: interrupted at step " << sum.steps + header.step

@@ -30,6 +30,7 @@ struct Options {
   std::string dir;
   std::string outdir;
   std::string field = "velocity";
+  std::string view = "section";  // 3D: x-z section or x-y plan
   long every = 1;
   int width = 1024, height = 768;
   bool gif = true;
@@ -51,6 +52,7 @@ Options parse(int argc, char** argv) {
        {"--field", "", "F",
         "colour by 'velocity' (|v|, default), 'pressure' (column p) or any column (rho, epsp, sxx)"},
        {"--every", "", "K", "render frames 0, K, 2K, ... and the last (default 1)"},
+       {"--view", "", "V", "3D runs: section (x-z, the default) or plan (x-y)"},
        {"--size", "", "WxH", "picture size in pixels (default 1024x768)"},
        {"--no-gif", "", "", "PNG frames only"},
        {"--script-only", "", "", "write plotmove.gp but do not run gnuplot"}},
@@ -64,6 +66,8 @@ Options parse(int argc, char** argv) {
   o.outdir = cli.get("-o");
   o.field = cli.get("--field", "velocity");
   if (o.field.empty()) cli.problem("--field needs a column name");
+  o.view = cli.get("--view", "section");
+  if (o.view != "section" && o.view != "plan") cli.problem("--view: section or plan");
   o.every = cli.get_long("--every", 1);
   if (o.every < 1) cli.problem("--every: expected a whole number >= 1");
   if (cli.has("--size") && !plot::parse_size(cli.get("--size"), o.width, o.height))
@@ -86,7 +90,7 @@ int run(int argc, char** argv) {
 
   const std::string outdir = o.outdir.empty() ? plot::sibling_folder(o.file, "frames") : o.outdir;
   std::cerr << "plotmove: reading " << o.file << "\n";
-  const plot::MoveSummary s = plot::summarize_move(o.file, o.field);
+  const plot::MoveSummary s = plot::summarize_move(o.file, o.field, o.view);
   const plot::PlotRanges r = plot::move_ranges(s);
   std::cerr << "plotmove: " << s.table.frames.size() << " frames, " << s.material
             << " material and " << s.boundary << " boundary particles in frame 0; "

@@ -29,18 +29,25 @@ using sph::Vec2;
 
 struct Frame {
   double time;
-  std::vector<Vec2> x, v;
+  std::vector<Vec2> x, v;      // in the x-vertical section
   std::vector<double> p;
+  std::vector<sph::Vec3> x3;   // 3D runs: the positions in space
 };
 
+// The material particles of each frame in the x-vertical section: x and y of a 2D run, x and
+// z of a 3D one (z up; the particles of every y project onto the section, so that the front,
+// the column height and the pressure profile are measured as in 2D).
 std::vector<Frame> material_frames(const sph::io::ColumnTable& t) {
-  const int cpm = t.require("pmat"), cx = t.require("x"), cy = t.require("y"),
-            cvx = t.require("vx"), cvy = t.require("vy"), cp = t.require("p");
+  const bool three_d = t.column("z") >= 0;
+  const int cpm = t.require("pmat"), cx = t.require("x"), cy = t.require(three_d ? "z" : "y"),
+            cvx = t.require("vx"), cvy = t.require(three_d ? "vz" : "vy"), cp = t.require("p");
+  const int cy3 = three_d ? t.require("y") : -1;
   std::vector<Frame> out;
   for (const auto& b : t.blocks()) {
-    Frame f{b.time, {}, {}, {}};
+    Frame f{b.time, {}, {}, {}, {}};
     for (const auto& r : b.rows) {
       if (r[cpm] == 0) continue;
+      if (three_d) f.x3.push_back({r[cx], r[cy3], r[cy]});
       f.x.push_back({r[cx], r[cy]});
       f.v.push_back({r[cvx], r[cvy]});
       f.p.push_back(r[cp]);
@@ -61,7 +68,7 @@ std::vector<double> parse_list(const std::string& s) {
 int martin_moyce(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double dx = par.spacing;
-  const double g = std::hypot(par.gx, par.gy);
+  const double g = norm(par.gravity<3>());
   const double a = cli.get_double("--width", 0.1);
   const double n2 = cli.get_double("--n2", 2.0);
   const std::string data = cli.get("--data", GEOSPH_SOURCE_DIR "/reference/martin_moyce_1952");
@@ -77,7 +84,8 @@ int martin_moyce(const std::string& dir, sph::cli::Parser& cli) {
   std::vector<double> T, Z, tau, H;
   for (const Frame& f : frames) {
     T.push_back(f.time * std::sqrt(2 * g / a) * std::sqrt(n2 / 2.0));
-    Z.push_back(sph::analysis::surge_front(f.x, dx) / a);
+    Z.push_back((f.x3.empty() ? sph::analysis::surge_front(f.x, dx)
+                              : sph::analysis::surge_front(f.x3, dx)) / a);
     tau.push_back(f.time * std::sqrt(g / a));
     H.push_back(sph::analysis::column_height(f.x, 0.0, dx) / (n2 * a));
   }
@@ -107,7 +115,7 @@ int martin_moyce(const std::string& dir, sph::cli::Parser& cli) {
 int ritter(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double dx = par.spacing;
-  const double g = std::hypot(par.gx, par.gy);
+  const double g = norm(par.gravity<3>());
   const double h0 = cli.get_double("--h0", 0.0);
   const double dam = cli.get_double("--dam-x", 0.0);
   const double bound = cli.get_double("--max-error", -1);
@@ -161,7 +169,7 @@ int ritter(const std::string& dir, sph::cli::Parser& cli) {
 int hydrostatic(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double dx = par.spacing;
-  const double g = std::hypot(par.gx, par.gy);
+  const double g = norm(par.gravity<3>());
   const double window = cli.get_double("--window", 0.5);
   const double bound = cli.get_double("--max-error", -1);
   cli.finish();
@@ -224,7 +232,7 @@ int hydrostatic(const std::string& dir, sph::cli::Parser& cli) {
 int wall_force(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double dx = par.spacing;
-  const double g = std::hypot(par.gx, par.gy);
+  const double g = norm(par.gravity<3>());
   const double t0 = cli.get_double("--from", 0.5);
   const std::string side = cli.get("--side", "right"), bed = cli.get("--bed", "bed");
   const double bound = cli.get_double("--max-error", -1);

@@ -123,7 +123,7 @@ int yield_slump(const std::string& dir, sph::cli::Parser& cli) {
   const double bed = cli.get_double("--bed", 0.0);
   const double bound = cli.get_double("--max-error", -1);
   cli.finish();
-  const double dx = par.spacing, g = std::hypot(par.gx, par.gy);
+  const double dx = par.spacing, g = norm(par.gravity<3>());
   const double tau_y = par.cohesion;
   if (!(tau_y > 0) || par.friction_angle != 0)
     throw sph::InputError({dir + "/2.dat", 0, "COHESION"}, "yield-slump needs c > 0 and phi = 0");
@@ -234,7 +234,7 @@ int poiseuille(const std::string& dir, sph::cli::Parser& cli) {
   if (!(y1 > y0)) cli.problem("--y0 and --y1: the two wall lines, y0 < y1, are needed");
   cli.finish();
   const double H = 0.5 * (y1 - y0), yc = 0.5 * (y0 + y1);
-  const double g = std::hypot(par.gx, par.gy);
+  const double g = norm(par.gravity<3>());
   const double tau_y = par.cohesion;
   const auto frames = material_frames(sph::io::ColumnTable(dir + "/MOVE.MGF"));
   const Frame& f = frames.back();

@@ -6,7 +6,8 @@
 
 namespace sph::analysis {
 
-double surge_front(const std::vector<Vec2>& pts, double dx, int min_neighbors) {
+template <class V>
+double surge_front(const std::vector<V>& pts, double dx, int min_neighbors) {
   neighbors::NeighborRows rows;
   neighbors::cell_search(pts, 1.5 * dx, rows);
   double front = -1e300;
@@ -14,6 +15,9 @@ double surge_front(const std::vector<Vec2>& pts, double dx, int min_neighbors) {
     if (rows.count(i) >= min_neighbors) front = std::max(front, pts[i].x + 0.5 * dx);
   return front;
 }
+
+template double surge_front(const std::vector<Vec2>&, double, int);
+template double surge_front(const std::vector<Vec3>&, double, int);
 
 double column_height(const std::vector<Vec2>& pts, double x_wall, double dx) {
   double top = 0.0;

@@ -28,8 +28,12 @@ std::vector<ParameterField> make_table() {
       {"RHO", "density", "kg/m3", "density", FieldKind::Real, kAll, true, REAL(density)},
       {"ETA", "viscosity", "Pa s", "viscosity (eta0 of a Bingham soil)", FieldKind::Real, kAll,
        false, REAL(viscosity)},
+      {"NDIM", "dimension", "-", "dimension: 2 (x-y section, y up) or 3 (z up)", FieldKind::Integer,
+       kAll, false, INTEGER(dimension)},
       {"GX", "", "m/s2", "horizontal acceleration", FieldKind::Real, kAll, false, REAL(gx)},
       {"GY", "", "m/s2", "vertical acceleration", FieldKind::Real, kAll, false, REAL(gy)},
+      {"GZ", "", "m/s2", "acceleration along z (3D: the vertical)", FieldKind::Real, kAll, false,
+       REAL(gz)},
       {"NSTEP", "steps", "-", "total steps", FieldKind::Integer, kAll, true, INTEGER(steps)},
       {"DT", "dt", "s", "time interval", FieldKind::Real, kAll, true, REAL(dt)},
       {"NOUT", "output_every", "steps", "file output interval", FieldKind::Integer, kAll, false,
@@ -45,6 +49,8 @@ std::vector<ParameterField> make_table() {
        kAll, false, INTEGER(substep)},
       {"OUTFLOW", "outflow", "-", "1: material leaving the domain is removed (an open end), 0: stop",
        FieldKind::Integer, kAll, false, INTEGER(outflow)},
+      {"VTK", "vtk", "-", "1: also write ParaView frames MOVE.pvd + MOVE_NNNNN.vtu (VTK XML), 0: none",
+       FieldKind::Integer, kAll, false, INTEGER(vtk)},
       {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing, EP modes) stops the run",
        FieldKind::Integer, kEP, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
@@ -149,6 +155,15 @@ std::vector<std::string> check_parameters(const Parameters& p) {
              std::to_string(p.spacing) + " m: the kernel would reach too few neighbours (use h >= dx, "
              "smoothing_ratio >= 1; the scenes use 1.0-1.3)");
   need(p.outflow == 0 || p.outflow == 1, "OUTFLOW", "must be 0 or 1");
+  need(p.dimension == 2 || p.dimension == 3, "NDIM",
+       "must be 2 or 3, found " + std::to_string(p.dimension));
+  need(p.dimension == 3 || p.gz == 0, "GZ", "a 2D run has no z axis: its vertical is y (GY)");
+  // 3D is built for the explicit water scheme first (docs/architecture.md, "Dimension").
+  need(p.dimension != 3 || p.weakly_compressible(), "NDIM",
+       "3D runs need mode water with scheme weakly-compressible in this version (the projection "
+       "scheme, Bingham and the solid modes are 2D)");
+  need(p.dimension != 3 || p.gauges.empty(), "NGAUGE", "force gauges are 2D only in this version");
+  need(p.vtk == 0 || p.vtk == 1, "VTK", "must be 0 or 1");
   need(p.stop_on_warning == 0 || p.stop_on_warning == 1, "STOPWARN", "must be 0 or 1");
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",

@@ -34,6 +34,7 @@ struct Parameters {
   std::string kernel = "bspline";
   long substep = 1;                 // 1: sub-step when dt exceeds the stable bound; 0: stop
   long outflow = 0;                 // 1: material leaving the domain is removed; 0: stop
+  long vtk = 0;                     // 1: ParaView frames (MOVE.pvd, MOVE_NNNNN.vtu) beside MOVE.MGF
   long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
 
   // Hydrodynamic modes (NNB = 1, 2)

@@ -23,6 +23,7 @@ struct Vec2 {
   Vec2& operator-=(const Vec2& o) { x -= o.x; y -= o.y; return *this; }
   Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
   constexpr double operator[](int k) const { return k == 0 ? x : y; }
+  double& operator[](int k) { return k == 0 ? x : y; }
 };
 
 constexpr Vec2 operator*(double s, const Vec2& v) { return {s * v.x, s * v.y}; }

@@ -23,6 +23,7 @@ struct Vec3 {
   Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
   Vec3& operator*=(double s) { x *= s; y *= s; z *= s; return *this; }
   constexpr double operator[](int k) const { return k == 0 ? x : (k == 1 ? y : z); }
+  double& operator[](int k) { return k == 0 ? x : (k == 1 ? y : z); }
 };
 
 constexpr Vec3 operator*(double s, const Vec3& v) { return {s * v.x, s * v.y, s * v.z}; }

@@ -8,12 +8,15 @@
 
 namespace sph::geometry {
 
-struct Discretization {
-  ParticleSet particles;       // geometry fields only (1.dat)
+template <int D>
+struct DiscretizationOf {
+  ParticleSetOf<D> particles;      // geometry fields only (1.dat)
   Parameters params;           // with particle count, tracked ids and gauges (2.dat)
   std::vector<std::pair<int, int>> material_counts;  // (material id, particles)
   int boundary_count = 0;
 };
+using Discretization = DiscretizationOf<2>;
+using Discretization3 = DiscretizationOf<3>;
 
 // Fills the contours, lays the boundary layers, numbers the particles (material particles
 // top to bottom and left to right, then the boundary) and resolves tracked points. Throws

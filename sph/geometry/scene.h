@@ -1,6 +1,6 @@
 #pragma once
 // What a scene describes: wall polylines, material contours, tracked points and the run
-// parameters (docs/formats.md). io/scene_file reads it from text; discretize turns it into
+// parameters (docs/formats.md); in 3D, the width the section is extruded across. io/scene_file reads it from text; discretize turns it into
 // particles.
 #include <string>
 #include <vector>
@@ -49,6 +49,12 @@ struct Scene {
   std::string title;
   Parameters params;
   double smoothing_ratio = 0.0;  // h / dx when smoothing_length is not given
+  // 3D (dimension 3): the walls and contours are drawn in the x-z section (points 'x z', z up)
+  // and extruded across y from 0 to `width`; `side_walls` closes the two ends y = 0 and
+  // y = width with wall layers.
+  double width = 0.0;
+  bool side_walls = true;
+  int width_line = 0;
   std::vector<WallSpec> walls;
   std::vector<MaterialSpec> materials;
   std::vector<TrackSpec> tracks;
@@ -56,5 +62,10 @@ struct Scene {
 
 // h / dx when a scene gives neither smoothing_length nor smoothing_ratio (docs/physics.md).
 constexpr double kDefaultSmoothingRatio = 1.2;
+// A 3D scene's defaults: the Wendland C2 kernel with h = 1.5 dx. The B-spline lattice pairs up
+// in 3D at h = 1.2 and 1.5 dx (the tank at rest reaches 10 % of sqrt(g H)), and the Wendland
+// kernel needs more neighbours than 1.2 dx gives (docs/validation-3d.md).
+constexpr double kDefaultSmoothingRatio3 = 1.5;
+constexpr const char* kDefaultKernel3 = "wendland";
 
 }  // namespace sph::geometry

@@ -32,6 +32,7 @@ Scene parse(const RecordFile& file) {
   int ratio_line = 0;
   double slope_deg = 0.0;
   bool have_slope = false, have_gravity = false;
+  int gravity_components = 0, gravity_line = 0;
 
   const auto& recs = file.records();
   for (std::size_t k = 0; k < recs.size(); ++k) {
@@ -55,10 +56,24 @@ Scene parse(const RecordFile& file) {
                                  "' (water, bingham, elastic, drucker-prager, cam-clay)");
       have_mode = true;
     } else if (key == "gravity") {
-      file.require_fields(r, 3, "gravity gx gy");
+      file.require_fields(r, 3, "gravity gx gy (2D) or gravity gx gy gz (3D)");
+      if (r.tokens.size() > 4) file.fail(r, "gravity", "expected two (2D) or three (3D) components");
       p.gx = file.number(r, 1, "gravity gx");
       p.gy = file.number(r, 2, "gravity gy");
+      if (r.tokens.size() == 4) p.gz = file.number(r, 3, "gravity gz");
+      gravity_components = static_cast<int>(r.tokens.size()) - 1;
+      gravity_line = r.line;
       have_gravity = true;
+    } else if (key == "width") {
+      if (sc.width_line) file.fail(r, "width", "given twice");
+      if (r.tokens.size() != 2) file.fail(r, "width", "expected one value [m]");
+      sc.width = file.number(r, 1, "width");
+      if (!(sc.width > 0)) file.fail(r, "width", "must be positive");
+      sc.width_line = r.line;
+    } else if (key == "side_walls") {
+      if (r.tokens.size() != 2 || (r.tokens[1] != "0" && r.tokens[1] != "1"))
+        file.fail(r, "side_walls", "expected 0 (open ends) or 1 (walls at y = 0 and y = width)");
+      sc.side_walls = r.tokens[1] == "1";
     } else if (key == "slope") {
       // A flume inclined by `slope` degrees, descending to the right: gravity is rotated
       // into the flume's frame, so walls and contours are drawn as if the flume were level.
@@ -184,6 +199,30 @@ Scene parse(const RecordFile& file) {
     if (!field_applies(f, p.mode))
       file.fail(*g.second, g.first, std::string("does not apply to mode ") + mode_name(p.mode));
   }
+  if (p.dimension != 2 && p.dimension != 3)
+    throw InputError({file.path(), given.count("dimension") ? given["dimension"]->line : 0, "dimension"},
+                     "must be 2 or 3, found " + std::to_string(p.dimension));
+  if (p.dimension == 3) {
+    if (gravity_components == 2)
+      throw InputError({file.path(), gravity_line, "gravity"},
+                       "a 3D scene gives three components 'gravity gx gy gz' (z is up)");
+    if (!have_gravity) {
+      p.gy = 0.0;
+      p.gz = -9.8;
+    }
+    if (!given.count("kernel")) p.kernel = geometry::kDefaultKernel3;
+    if (have_slope)
+      throw InputError({file.path(), 0, "slope"}, "is a 2D key; in 3D give the gravity vector");
+    if (sc.width_line == 0)
+      throw InputError({file.path(), 0, "width"},
+                       "missing: a 3D scene extrudes its x-z section across y from 0 to 'width W'");
+  } else {
+    if (gravity_components == 3)
+      throw InputError({file.path(), gravity_line, "gravity"},
+                       "three components need 'dimension 3'; a 2D scene gives 'gravity gx gy'");
+    if (sc.width_line)
+      throw InputError({file.path(), sc.width_line, "width"}, "is a 3D key (needs 'dimension 3')");
+  }
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;
     const double a = slope_deg * 3.14159265358979323846 / 180.0;
@@ -192,8 +231,9 @@ Scene parse(const RecordFile& file) {
   }
   if (!have_h) {
     if (p.spacing <= 0) throw InputError({file.path(), 0, "spacing"}, "must be positive");
-    p.smoothing_length = (sc.smoothing_ratio > 0 ? sc.smoothing_ratio : kDefaultSmoothingRatio) *
-                         p.spacing;
+    const double fallback =
+        p.dimension == 3 ? geometry::kDefaultSmoothingRatio3 : geometry::kDefaultSmoothingRatio;
+    p.smoothing_length = (sc.smoothing_ratio > 0 ? sc.smoothing_ratio : fallback) * p.spacing;
   }
   if (sc.materials.empty() && sc.walls.empty())
     throw InputError(whole, "the scene has neither boundaries nor materials");
@@ -211,7 +251,7 @@ Scene parse(const RecordFile& file) {
     }
     const auto it = given.find(scene_key);
     if (it != given.end()) line = it->second->line;
-    if (key == "GX" || key == "GY") scene_key = "gravity";
+    if (key == "GX" || key == "GY" || key == "GZ") scene_key = "gravity";
     throw InputError({file.path(), line, scene_key.empty() ? key : scene_key},
                      problem.substr(problem.find(':') + 2));
   }

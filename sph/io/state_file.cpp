@@ -16,19 +16,23 @@ namespace sph::io {
 namespace {
 
 // One column: its name and how to get / set it on particle i.
+template <int D>
 struct Column {
   std::string name;
-  std::function<double(const ParticleSet&, int)> get;
-  std::function<void(ParticleSet&, int, double)> set;
+  std::function<double(const ParticleSetOf<D>&, int)> get;
+  std::function<void(ParticleSetOf<D>&, int, double)> set;
 };
 
-std::vector<Column> columns_for(Mode mode) {
-  std::vector<Column> c;
+// The columns of a mode in D dimensions; 3D adds z, vz, nz and z0 after their y siblings.
+template <int D>
+std::vector<Column<D>> columns_for(Mode mode) {
+  using PS = ParticleSetOf<D>;
+  std::vector<Column<D>> c;
   auto add = [&](const char* name, auto get, auto set) { c.push_back({name, get, set}); };
-#define INT_COL(nm, f) add(nm, [](const ParticleSet& s, int i) { return double(s.f[i]); }, \
-                           [](ParticleSet& s, int i, double v) { s.f[i] = int(std::lround(v)); })
-#define DBL_COL(nm, f) add(nm, [](const ParticleSet& s, int i) { return s.f; }, \
-                           [](ParticleSet& s, int i, double v) { s.f = v; })
+#define INT_COL(nm, f) add(nm, [](const PS& s, int i) { return double(s.f[i]); }, \
+                           [](PS& s, int i, double v) { s.f[i] = int(std::lround(v)); })
+#define DBL_COL(nm, f) add(nm, [](const PS& s, int i) { return s.f; }, \
+                           [](PS& s, int i, double v) { s.f = v; })
   INT_COL("id", id);
   INT_COL("pmat", pmat);
   INT_COL("pnbf", pnbf);
@@ -36,18 +40,22 @@ std::vector<Column> columns_for(Mode mode) {
   INT_COL("gauge", gauge);
   DBL_COL("x", x[i].x);
   DBL_COL("y", x[i].y);
+  if constexpr (D == 3) DBL_COL("z", x[i].z);
   DBL_COL("vx", v[i].x);
   DBL_COL("vy", v[i].y);
+  if constexpr (D == 3) DBL_COL("vz", v[i].z);
   DBL_COL("nx", normal[i].x);
   DBL_COL("ny", normal[i].y);
+  if constexpr (D == 3) DBL_COL("nz", normal[i].z);
   DBL_COL("x0", x0[i].x);
   DBL_COL("y0", x0[i].y);
+  if constexpr (D == 3) DBL_COL("z0", x0[i].z);
   DBL_COL("m", m[i]);
   DBL_COL("rho", rho[i]);
   if (is_hydrodynamic(mode)) {
     DBL_COL("p", p[i]);
-    add("free", [](const ParticleSet& s, int i) { return double(s.free_surface[i]); },
-        [](ParticleSet& s, int i, double v) { s.free_surface[i] = v != 0.0; });
+    add("free", [](const PS& s, int i) { return double(s.free_surface[i]); },
+        [](PS& s, int i, double v) { s.free_surface[i] = v != 0.0; });
   } else {
     DBL_COL("sxx", stress.sxx[i]);
     DBL_COL("syy", stress.syy[i]);
@@ -69,7 +77,8 @@ std::vector<Column> columns_for(Mode mode) {
 
 }  // namespace
 
-void write_state(const std::string& path, const ParticleSet& s, Mode mode,
+template <int D>
+void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
                  const StateHeader& header, const std::string& provenance) {
   AtomicFile f(path);
   std::ostream& os = f.stream();
@@ -80,7 +89,7 @@ void write_state(const std::string& path, const ParticleSet& s, Mode mode,
   std::snprintf(time_text, sizeof time_text, "%.12g", header.time);
   os << "# state: step " << header.step << " time " << time_text << " mode "
      << mode_family(mode) << "=" << mode_value(mode) << " particles " << s.size() << "\n";
-  auto cols = columns_for(mode);
+  auto cols = columns_for<D>(mode);
   os << "# columns:";
   for (const auto& c : cols) os << ' ' << c.name;
   os << "\n";
@@ -91,8 +100,9 @@ void write_state(const std::string& path, const ParticleSet& s, Mode mode,
   f.commit();
 }
 
-ParticleSet read_state(const std::string& path, Mode mode, long expected_count,
-                       StateHeader& header, bool allow_fewer) {
+template <int D>
+ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_count,
+                            StateHeader& header, bool allow_fewer) {
   RecordFile file(path, true);
   std::vector<std::string> names;
   std::vector<const Record*> rows;
@@ -125,22 +135,26 @@ ParticleSet read_state(const std::string& path, Mode mode, long expected_count,
     throw InputError({path, 0, "N"}, "holds " + std::to_string(count) +
                                          " particles but 2.dat says N = " +
                                          std::to_string(expected_count));
-  ParticleSet s;
+  ParticleSetOf<D> s;
   const int n = static_cast<int>(rows.size());
   s.resize_geometry(n);
   s.allocate_state(mode);
   std::map<std::string, int> where;
   for (std::size_t k = 0; k < names.size(); ++k) where[names[k]] = static_cast<int>(k);
-  auto cols = columns_for(mode);
-  for (const Column& c : cols)
+  auto cols = columns_for<D>(mode);
+  if (D == 2 && where.count("z"))
+    throw InputError({path, 0, "z"}, "a 3D state file (it has a z column), but 2.dat says NDIM 2");
+  for (const Column<D>& c : cols)
     if (!where.count(c.name))
-      throw InputError({path, 0, c.name}, "column missing (needed for this mode)");
+      throw InputError({path, 0, c.name},
+                       c.name == "z" ? std::string("column missing: a 2D state file, but 2.dat says NDIM 3")
+                                     : std::string("column missing (needed for this mode)"));
   for (int i = 0; i < n; ++i) {
     const Record& r = *rows[i];
     if (r.tokens.size() != names.size())
       file.fail(r, "", "expected " + std::to_string(names.size()) + " fields, found " +
                            std::to_string(r.tokens.size()));
-    for (const Column& c : cols) c.set(s, i, file.number(r, where[c.name], c.name));
+    for (const Column<D>& c : cols) c.set(s, i, file.number(r, where[c.name], c.name));
     if (!allow_fewer && s.id[i] != i + 1) file.fail(r, "id", "ids must run 1, 2, ... in order");
     if (allow_fewer && (s.id[i] < 1 || s.id[i] > expected_count || (i > 0 && s.id[i] <= s.id[i - 1])))
       file.fail(r, "id", "ids must increase and lie in 1 .. N (particles that left are missing)");
@@ -150,5 +164,12 @@ ParticleSet read_state(const std::string& path, Mode mode, long expected_count,
   }
   return s;
 }
+
+template void write_state(const std::string&, const ParticleSetOf<2>&, Mode, const StateHeader&,
+                          const std::string&);
+template void write_state(const std::string&, const ParticleSetOf<3>&, Mode, const StateHeader&,
+                          const std::string&);
+template ParticleSetOf<2> read_state<2>(const std::string&, Mode, long, StateHeader&, bool);
+template ParticleSetOf<3> read_state<3>(const std::string&, Mode, long, StateHeader&, bool);
 
 }  // namespace sph::io

@@ -14,11 +14,14 @@ struct StateHeader {
   double time = 0.0;
 };
 
-void write_state(const std::string& path, const ParticleSet& s, Mode mode,
+template <int D>
+void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
                  const StateHeader& header, const std::string& provenance);
 // Reads a state file for a run of `mode` with `expected_count` particles (from 2.dat); with
 // `allow_fewer` (a run with an outflow) it may hold fewer, some having left the domain.
-ParticleSet read_state(const std::string& path, Mode mode, long expected_count,
-                       StateHeader& header, bool allow_fewer = false);
+// D = 3 reads the z columns; a file of the other dimension is refused with the reason.
+template <int D = 2>
+ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_count,
+                            StateHeader& header, bool allow_fewer = false);
 
 }  // namespace sph::io

@@ -11,6 +11,7 @@ bool make(const std::string& name, double h, Kernel<D>& out) {
   else if (name == "gauss") out = Gauss<D>(h);
   else if (name == "supergauss") out = SuperGauss<D>(h);
   else if (name == "exponential") out = Exponential<D>(h);
+  else if (name == "wendland") out = Wendland<D>(h);
   else return false;
   return true;
 }
@@ -20,6 +21,6 @@ bool make(const std::string& name, double h, Kernel<D>& out) {
 bool make_kernel(const std::string& name, double h, Kernel2& out) { return make(name, h, out); }
 bool make_kernel(const std::string& name, double h, Kernel3& out) { return make(name, h, out); }
 
-const char* kernel_names() { return "bspline, cubic, gauss, supergauss, exponential"; }
+const char* kernel_names() { return "bspline, cubic, gauss, supergauss, exponential, wendland"; }
 
 }  // namespace sph::kernels

@@ -100,6 +100,57 @@ class CubicSpline {
   double norm_;
 };
 
+// Wendland C2 (Wendland 1995), support 2h, q = r/h: W = a (1 - q/2)^4 (2q + 1) with
+// a = 7/(4 pi h^2) in 2D and 21/(16 pi h^3) in 3D; in 1D the C2 function of that dimension,
+// 5/(8h) (1 - q/2)^3 (1.5 q + 1). Not in the book: its Fourier transform is positive, so a
+// particle lattice under compression does not pair up (Dehnen and Aly 2012), which the
+// B-spline's does in 3D (docs/validation-3d.md, the tank at rest).
+template <int Dim>
+class Wendland {
+ public:
+  explicit Wendland(double h = 1.0) : h_(h), norm_(factor() / power_of_h<Dim>(h)) {}
+  double h() const { return h_; }
+  double support() const { return 2.0 * h_; }
+  double W(double r) const {
+    const double q = r / h_;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    if constexpr (Dim == 1) return norm_ * t * t * t * (1.5 * q + 1.0);
+    else return norm_ * t * t * t * t * (2.0 * q + 1.0);
+  }
+  double dWdr(double r) const {
+    const double q = r / h_;
+    if (q >= 2.0) return 0.0;
+    const double t = 1.0 - 0.5 * q;
+    if constexpr (Dim == 1) return norm_ * (-3.0 * q * t * t) / h_;
+    else return norm_ * (-5.0 * q * t * t * t) / h_;
+  }
+  // W(r) and dW/dr(r) / r together; g has no 1/r singularity: -5 a (1 - q/2)^3 / h^2.
+  void W_gradient(double r, double& w, double& g) const {
+    const double q = r / h_;
+    if (q >= 2.0) {
+      w = g = 0.0;
+      return;
+    }
+    const double t = 1.0 - 0.5 * q;
+    if constexpr (Dim == 1) {
+      w = norm_ * t * t * t * (1.5 * q + 1.0);
+      g = norm_ * (-3.0 * t * t) / (h_ * h_);
+    } else {
+      w = norm_ * t * t * t * t * (2.0 * q + 1.0);
+      g = norm_ * (-5.0 * t * t * t) / (h_ * h_);
+    }
+  }
+  static constexpr const char* name() { return "wendland"; }
+
+ private:
+  static constexpr double factor() {
+    return Dim == 1 ? 5.0 / 8.0 : (Dim == 2 ? 7.0 / (4.0 * kPi) : 21.0 / (16.0 * kPi));
+  }
+  double h_;
+  double norm_;
+};
+
 // Gauss kernel, book eq. 2.109, truncated at 3h (the tail beyond holds ~1e-4 of the mass).
 template <int Dim>
 class Gauss {
@@ -180,7 +231,8 @@ class Exponential {
 // The kernel chosen for a run of dimension D; dispatch happens once per pair-list build, never
 // per pair.
 template <int D>
-using Kernel = std::variant<BSpline<D>, CubicSpline<D>, Gauss<D>, SuperGauss<D>, Exponential<D>>;
+using Kernel =
+    std::variant<BSpline<D>, CubicSpline<D>, Gauss<D>, SuperGauss<D>, Exponential<D>, Wendland<D>>;
 using Kernel2 = Kernel<2>;
 using Kernel3 = Kernel<3>;
 

@@ -11,7 +11,8 @@
 
 namespace sph::model {
 
-std::unique_ptr<schemes::Scheme> build_scheme(const Parameters& p) {
+template <>
+std::unique_ptr<schemes::Scheme> build_scheme<2>(const Parameters& p) {
   kernels::Kernel2 kernel;
   if (!kernels::make_kernel(p.kernel, p.smoothing_length, kernel))
     throw InputError({"2.dat", 0, "KERNEL"}, "unknown kernel '" + p.kernel + "'");
@@ -33,6 +34,18 @@ std::unique_ptr<schemes::Scheme> build_scheme(const Parameters& p) {
                    std::string("mode ") + mode_family(p.mode) + "=" +
                        std::to_string(mode_value(p.mode)) + " (" + mode_name(p.mode) +
                        ") is not available in this build");
+}
+
+// 3D: the weakly compressible water scheme (check_parameters refuses the others in 3D).
+template <>
+std::unique_ptr<schemes::Scheme3> build_scheme<3>(const Parameters& p) {
+  kernels::Kernel3 kernel;
+  if (!kernels::make_kernel(p.kernel, p.smoothing_length, kernel))
+    throw InputError({"2.dat", 0, "KERNEL"}, "unknown kernel '" + p.kernel + "'");
+  if (p.weakly_compressible()) return std::make_unique<schemes::WeaklyCompressible3>(p, kernel);
+  throw InputError({"2.dat", 0, "NDIM"},
+                   std::string("mode ") + mode_name(p.mode) + " with scheme " + p.scheme +
+                       " is 2D in this version; 3D runs need water with scheme weakly-compressible");
 }
 
 }  // namespace sph::model

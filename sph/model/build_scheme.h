@@ -9,6 +9,7 @@
 
 namespace sph::model {
 
-std::unique_ptr<schemes::Scheme> build_scheme(const Parameters& p);
+template <int D = 2>
+std::unique_ptr<schemes::SchemeOf<D>> build_scheme(const Parameters& p);
 
 }  // namespace sph::model

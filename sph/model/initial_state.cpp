@@ -13,16 +13,46 @@
 
 namespace sph::model {
 
-std::vector<double> depth_below_surface(const ParticleSet& s, Vec2 g, double dx) {
+namespace {
+
+// The index of the column of x across gravity: one axis across `down` in 2D, two in 3D.
+struct Columns {
+  Vec2 across2;
+  Vec3 e1, e2;
+  double dx;
+  long of(Vec2 x) const { return static_cast<long>(std::floor(dot(x, across2) / dx)); }
+  long of(Vec3 x) const {
+    const long a = static_cast<long>(std::floor(dot(x, e1) / dx));
+    const long b = static_cast<long>(std::floor(dot(x, e2) / dx));
+    return a * 4000003L + b;
+  }
+};
+
+Columns columns_across(Vec2 down, double dx) { return {{-down.y, down.x}, {}, {}, dx}; }
+
+Columns columns_across(Vec3 down, double dx) {
+  // Any two unit vectors normal to `down` and to each other.
+  const Vec3 t = std::abs(down.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+  Vec3 e1 = t - down * dot(t, down);
+  e1 = e1 / norm(e1);
+  const Vec3 e2{down.y * e1.z - down.z * e1.y, down.z * e1.x - down.x * e1.z,
+                down.x * e1.y - down.y * e1.x};
+  return {{}, e1, e2, dx};
+}
+
+}  // namespace
+
+template <int D>
+std::vector<double> depth_below_surface(const ParticleSetOf<D>& s, Vec<D> g, double dx) {
   const int n = s.size();
   std::vector<double> depth(n, 0.0);
   const double gn = norm(g);
   if (gn == 0.0) return depth;
-  const Vec2 down = g / gn;
-  const Vec2 across{-down.y, down.x};
+  const Vec<D> down = g / gn;
+  const Columns cols = columns_across(down, dx);
   // Height above the lowest point along -g, and the column index across gravity.
   std::unordered_map<long, double> top;
-  auto column = [&](int i) { return static_cast<long>(std::floor(dot(s.x[i], across) / dx)); };
+  auto column = [&](int i) { return cols.of(s.x[i]); };
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;
     const double up = -dot(s.x[i], down);
@@ -38,11 +68,12 @@ std::vector<double> depth_below_surface(const ParticleSet& s, Vec2 g, double dx)
   return depth;
 }
 
-InitialReport initial_state(ParticleSet& s, const Parameters& p) {
+template <int D>
+InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p) {
   const int n = s.size();
   s.allocate_state(p.mode);
   InitialReport rep;
-  kernels::Kernel2 kernel;
+  kernels::Kernel<D> kernel;
   kernels::make_kernel(p.kernel, p.smoothing_length, kernel);
   const double n0 = physics::lattice_number_density(kernel, p.spacing);
   rep.mass = p.density / n0;
@@ -50,7 +81,7 @@ InitialReport initial_state(ParticleSet& s, const Parameters& p) {
 
   neighbors::NeighborRows rows;
   neighbors::cell_search(s.x, kernels::support_of(kernel), rows);
-  neighbors::PairList pairs;
+  neighbors::PairListOf<Vec<D>> pairs;
   neighbors::build_pairs(s.x, rows, kernel, pairs);
   physics::density_summation(pairs, s.m, s.rho);
   rep.density_min = 1e300;
@@ -62,8 +93,8 @@ InitialReport initial_state(ParticleSet& s, const Parameters& p) {
   }
   if (rep.density_max == 0.0) rep.density_min = 0.0;
 
-  const std::vector<double> depth = depth_below_surface(s, p.gravity(), p.spacing);
-  const double gmag = norm(p.gravity());
+  const std::vector<double> depth = depth_below_surface<D>(s, p.gravity<D>(), p.spacing);
+  const double gmag = norm(p.gravity<D>());
   if (is_hydrodynamic(p.mode)) {
     physics::flag_free_surface(s.rho, p.density, p.free_surface_beta, s.free_surface);
     for (int i = 0; i < n; ++i) rep.free_surface += !s.is_boundary(i) && s.free_surface[i];
@@ -76,11 +107,11 @@ InitialReport initial_state(ParticleSet& s, const Parameters& p) {
     // (which is low next to a free surface only because the support is truncated).
     if (p.weakly_compressible()) {
       physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};
-      if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed(s, p.gravity());
+      if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed<D>(s, p.gravity<D>());
       for (int i = 0; i < n; ++i)
         s.rho[i] = s.is_boundary(i) ? p.density : physics::tait_density(eos, s.p[i]);
     }
-  } else {
+  } else if constexpr (D == 2) {
     StressFields& st = s.stress;
     for (int i = 0; i < n; ++i) {
       // Boundary particles carry their own stress in the solid scheme (docs/physics-ep.md):
@@ -118,5 +149,10 @@ InitialReport initial_state(ParticleSet& s, const Parameters& p) {
   }
   return rep;
 }
+
+template InitialReport initial_state(ParticleSetOf<2>&, const Parameters&);
+template InitialReport initial_state(ParticleSetOf<3>&, const Parameters&);
+template std::vector<double> depth_below_surface<2>(const ParticleSetOf<2>&, Vec2, double);
+template std::vector<double> depth_below_surface<3>(const ParticleSetOf<3>&, Vec3, double);
 
 }  // namespace sph::model

@@ -19,15 +19,17 @@ namespace sph::model {
 
 struct InitialReport {
   int free_surface = 0;
-  double mass = 0.0;            // per particle [kg/m]
+  double mass = 0.0;            // per particle [kg/m in 2D, kg in 3D]
   double density_min = 0.0, density_max = 0.0;  // material particles, by summation
   double max_pressure = 0.0;    // hydrostatic pressure or vertical stress magnitude [Pa]
 };
 
-InitialReport initial_state(ParticleSet& s, const Parameters& p);
+template <int D>
+InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p);
 
 // Depth of each material particle below the material surface above it, along gravity;
 // 0 for boundary particles. Columns are one spacing wide.
-std::vector<double> depth_below_surface(const ParticleSet& s, Vec2 g, double dx);
+template <int D>
+std::vector<double> depth_below_surface(const ParticleSetOf<D>& s, Vec<D> g, double dx);
 
 }  // namespace sph::model

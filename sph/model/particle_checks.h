@@ -11,7 +11,8 @@
 namespace sph::model {
 
 // Throws InputError naming `file`, the particle's line (id + header lines) and the field.
-void check_particles(const ParticleSet& s, const Parameters& p, const std::string& file);
+template <int D>
+void check_particles(const ParticleSetOf<D>& s, const Parameters& p, const std::string& file);
 
 // The largest speed a particle may start with [m/s]: no flow of this field comes near it (the
 // sound speed of water is 1,500 m/s, the P-wave speed of intact rock about 6,000 m/s), and
@@ -20,6 +21,7 @@ constexpr double kMaxInitialSpeed = 1.0e4;
 
 // Refuses a velocity above kMaxInitialSpeed, naming `file`, the line of the particle (its
 // index + header_lines + 1) and the field.
-void check_speeds(const ParticleSet& s, const std::string& file, int header_lines);
+template <int D>
+void check_speeds(const ParticleSetOf<D>& s, const std::string& file, int header_lines);
 
 }  // namespace sph::model

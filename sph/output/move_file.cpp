@@ -7,9 +7,11 @@
 namespace sph::output {
 
 MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& provenance,
-                   long resume_step)
+                   long resume_step, int dimension)
     : file_(path), mode_(mode) {
-  std::string columns = "# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
+  std::string columns = dimension == 3
+                            ? "# columns: id pmat x[m] y[m] z[m] vx[m/s] vy[m/s] vz[m/s] p[Pa] rho[kg/m3]"
+                            : "# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
   columns += is_hydrodynamic(mode) ? " free[-]" : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
@@ -19,7 +21,8 @@ MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& proven
   os << "# " << provenance << "\n" << columns << "\n";
 }
 
-void MoveFile::write_frame(const ParticleSet& s, long step, double time) {
+template <int D>
+void MoveFile::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   std::ostream& os = file_.stream();
   if (frames_ > 0) os << "\n\n";
   os << "# frame " << frames_ << " step " << step << " time " << time << "\n";
@@ -27,7 +30,12 @@ void MoveFile::write_frame(const ParticleSet& s, long step, double time) {
   const bool hydro = is_hydrodynamic(mode_);
   for (int i = 0; i < s.size(); ++i) {
     int len;
-    if (hydro) {
+    if constexpr (D == 3) {
+      // 3D: the hydrodynamic fields only (check_parameters refuses a 3D solid run).
+      len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g %d\n",
+                          s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y,
+                          s.v[i].z, s.p[i], s.rho[i], int(s.free_surface[i]));
+    } else if (hydro) {
       len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.6g %.6g %.6g %.6g %d\n", s.id[i],
                           s.pmat[i], s.x[i].x, s.x[i].y, s.v[i].x, s.v[i].y, s.p[i], s.rho[i],
                           int(s.free_surface[i]));
@@ -44,6 +52,9 @@ void MoveFile::write_frame(const ParticleSet& s, long step, double time) {
   }
   ++frames_;
 }
+
+template void MoveFile::write_frame(const ParticleSetOf<2>&, long, double);
+template void MoveFile::write_frame(const ParticleSetOf<3>&, long, double);
 
 void MoveFile::commit(const std::string& note) {
   if (!note.empty()) file_.stream() << "# " << note << "\n";

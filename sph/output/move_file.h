@@ -3,7 +3,7 @@
 //   # columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3] ...
 // line, then per snapshot '# frame K step N time T' and one line per particle; frames are
 // separated by two blank lines so that gnuplot's `index K` picks frame K. The hydrodynamic
-// modes add the free-surface flag; the elasto-plastic modes write p as the mean pressure
+// modes add the free-surface flag; a 3D run writes x y z and vx vy vz; the elasto-plastic modes write p as the mean pressure
 // -(sxx + syy + szz)/3 and add the stress and the plastic strain.
 #include <string>
 
@@ -17,9 +17,11 @@ class MoveFile {
  public:
   // resume_step >= 0: continue the file at `path` from that step (an earlier run's frames
   // before it are kept, numbering goes on; output/resume.h).
+  // dimension 3 adds z and vz after their y siblings.
   MoveFile(const std::string& path, Mode mode, const std::string& provenance,
-           long resume_step = -1);
-  void write_frame(const ParticleSet& s, long step, double time);
+           long resume_step = -1, int dimension = 2);
+  template <int D>
+  void write_frame(const ParticleSetOf<D>& s, long step, double time);
   // Appends a closing note (e.g. why the run stopped) and renames the file into place.
   void commit(const std::string& note = "");
   int frames() const { return frames_; }

@@ -7,9 +7,13 @@
 namespace sph::output {
 
 StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>& tracks,
-                   std::vector<int> index, const std::string& provenance, long resume_step)
+                   std::vector<int> index, const std::string& provenance, long resume_step,
+                   int dimension)
     : file_(path), mode_(mode), index_(std::move(index)) {
-  std::string columns = "# columns: step time[s] id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa]";
+  std::string columns =
+      dimension == 3
+          ? "# columns: step time[s] id x[m] y[m] z[m] ux[m] uy[m] uz[m] vx[m/s] vy[m/s] vz[m/s] v[m/s] p[Pa]"
+          : "# columns: step time[s] id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa]";
   if (is_elastoplastic(mode)) columns += " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] exx[-] eyy[-] exy[-] epsp[-]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
@@ -20,30 +24,43 @@ StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>&
   for (const Track& t : tracks) os << "# track " << t.id << " " << t.label << "\n";
 }
 
-void StepFile::write(const ParticleSet& s, long step, double time) {
+template <int D>
+void StepFile::write(const ParticleSetOf<D>& s, long step, double time) {
   std::ostream& os = file_.stream();
   char buf[400];
   for (int i : index_) {
     if (i < 0) continue;
-    const Vec2 u = s.x[i] - s.x0[i];
-    double p = 0.0;
-    if (s.has_pressure()) p = s.p[i];
-    else if (s.has_stress())
-      p = -(s.stress.sxx[i] + s.stress.syy[i] + s.stress.szz[i]) / 3.0;
-    int len = std::snprintf(buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g",
-                            step, time, s.id[i], s.x[i].x, s.x[i].y, u.x, u.y, s.v[i].x, s.v[i].y,
-                            norm(s.v[i]), p);
-    os.write(buf, len);
-    if (s.has_stress()) {
-      const StressFields& t = s.stress;
-      len = std::snprintf(buf, sizeof buf, " %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.6g", t.sxx[i],
-                          t.syy[i], t.szz[i], t.sxy[i], t.exx[i], t.eyy[i], t.exy[i],
-                          t.plastic_strain[i]);
+    const Vec<D> u = s.x[i] - s.x0[i];
+    if constexpr (D == 3) {
+      const int len = std::snprintf(
+          buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n",
+          step, time, s.id[i], s.x[i].x, s.x[i].y, s.x[i].z, u.x, u.y, u.z, s.v[i].x, s.v[i].y,
+          s.v[i].z, norm(s.v[i]), s.p[i]);
       os.write(buf, len);
+      continue;
+    } else {
+      double p = 0.0;
+      if (s.has_pressure()) p = s.p[i];
+      else if (s.has_stress())
+        p = -(s.stress.sxx[i] + s.stress.syy[i] + s.stress.szz[i]) / 3.0;
+      int len = std::snprintf(buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g",
+                              step, time, s.id[i], s.x[i].x, s.x[i].y, u.x, u.y, s.v[i].x, s.v[i].y,
+                              norm(s.v[i]), p);
+      os.write(buf, len);
+      if (s.has_stress()) {
+        const StressFields& t = s.stress;
+        len = std::snprintf(buf, sizeof buf, " %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.6g", t.sxx[i],
+                            t.syy[i], t.szz[i], t.sxy[i], t.exx[i], t.eyy[i], t.exy[i],
+                            t.plastic_strain[i]);
+        os.write(buf, len);
+      }
+      os << "\n";
     }
-    os << "\n";
   }
 }
+
+template void StepFile::write(const ParticleSetOf<2>&, long, double);
+template void StepFile::write(const ParticleSetOf<3>&, long, double);
 
 void StepFile::commit(const std::string& note) {
   if (!note.empty()) file_.stream() << "# " << note << "\n";

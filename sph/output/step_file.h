@@ -17,8 +17,11 @@ class StepFile {
   // `index` maps each track to its particle index in the set.
   // resume_step >= 0: continue the file at `path` from that step (output/resume.h).
   StepFile(const std::string& path, Mode mode, const std::vector<Track>& tracks,
-           std::vector<int> index, const std::string& provenance, long resume_step = -1);
-  void write(const ParticleSet& s, long step, double time);
+           std::vector<int> index, const std::string& provenance, long resume_step = -1,
+           int dimension = 2);
+  // 3D: x y z, ux uy uz, vx vy vz (no stress columns: a 3D run is a water run).
+  template <int D>
+  void write(const ParticleSetOf<D>& s, long step, double time);
   // After particles left the set (outflow): the new index of each track, -1 when its particle
   // is gone (its rows stop).
   void reindex(const std::vector<int>& index) { index_ = index; }

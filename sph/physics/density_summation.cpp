@@ -7,7 +7,8 @@
 
 namespace sph::physics {
 
-void density_summation(const neighbors::PairList& pl, const std::vector<double>& m,
+template <class V>
+void density_summation(const neighbors::PairListOf<V>& pl, const std::vector<double>& m,
                        std::vector<double>& rho) {
   const int n = pl.size();
   rho.resize(n);
@@ -18,6 +19,11 @@ void density_summation(const neighbors::PairList& pl, const std::vector<double>&
     rho[i] = s;
   }
 }
+
+template void density_summation(const neighbors::PairListOf<Vec2>&, const std::vector<double>&,
+                                std::vector<double>&);
+template void density_summation(const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
+                                std::vector<double>&);
 
 void density_summation_normalised(const neighbors::PairList& pl, const std::vector<double>& m,
                                   const std::vector<double>& rho_old, std::vector<double>& rho) {
@@ -44,6 +50,20 @@ double lattice_number_density(const kernels::Kernel2& kernel, double dx) {
         double s = 0.0;
         for (int a = -reach; a <= reach; ++a)
           for (int b = -reach; b <= reach; ++b) s += k.W(dx * std::hypot(double(a), double(b)));
+        return s;
+      },
+      kernel);
+}
+
+double lattice_number_density(const kernels::Kernel3& kernel, double dx) {
+  return std::visit(
+      [&](const auto& k) {
+        const int reach = static_cast<int>(std::ceil(k.support() / dx)) + 1;
+        double s = 0.0;
+        for (int a = -reach; a <= reach; ++a)
+          for (int b = -reach; b <= reach; ++b)
+            for (int c = -reach; c <= reach; ++c)
+              s += k.W(dx * std::sqrt(double(a * a + b * b + c * c)));
         return s;
       },
       kernel);

@@ -8,7 +8,8 @@
 
 namespace sph::physics {
 
-void density_summation(const neighbors::PairList& pairs, const std::vector<double>& m,
+template <class V>
+void density_summation(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
                        std::vector<double>& rho_out);
 void density_summation_normalised(const neighbors::PairList& pairs, const std::vector<double>& m,
                                   const std::vector<double>& rho_old,
@@ -17,5 +18,7 @@ void density_summation_normalised(const neighbors::PairList& pairs, const std::v
 // The number density sum_j W_ij of an interior particle of a square lattice of spacing dx
 // (the reference n0 of eq. 2.43): masses m = rho0 / n0 give summation density rho0 there.
 double lattice_number_density(const kernels::Kernel2& kernel, double dx);
+// The same sum over a cubic lattice (3D) [1/m3].
+double lattice_number_density(const kernels::Kernel3& kernel, double dx);
 
 }  // namespace sph::physics

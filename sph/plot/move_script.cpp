@@ -11,7 +11,8 @@
 namespace sph::plot {
 
 double MoveField::value(const double* row) const {
-  if (kind == Kind::Speed) return std::sqrt(row[a] * row[a] + row[b] * row[b]);
+  if (kind == Kind::Speed)
+    return std::sqrt(row[a] * row[a] + row[b] * row[b] + (c >= 0 ? row[c] * row[c] : 0.0));
   return row[a];
 }
 
@@ -19,6 +20,7 @@ std::string MoveField::gnuplot_expression() const {
   const std::string ca = "column(" + std::to_string(a + 1) + ")";
   if (kind == Kind::Speed) {
     const std::string cb = "column(" + std::to_string(b + 1) + ")";
+    if (c >= 0) return "sqrt(" + ca + "**2 + " + cb + "**2 + column(" + std::to_string(c + 1) + ")**2)";
     return "sqrt(" + ca + "**2 + " + cb + "**2)";
   }
   return ca;
@@ -31,6 +33,7 @@ MoveField resolve_field(const io::TableLayout& table, const std::string& field) 
     f.kind = MoveField::Kind::Speed;
     f.a = table.require("vx");
     f.b = table.require("vy");
+    f.c = table.find("vz");
     const std::string& unit = table.columns[f.a].unit;
     f.label = "|v|" + (unit.empty() ? std::string() : " [" + unit + "]");
     return f;
@@ -66,7 +69,7 @@ double median_spacing(const std::vector<double>& x, const std::vector<double>& y
 
 namespace {
 
-MoveSummary summarize(const std::string& field,
+MoveSummary summarize(const std::string& field, const std::string& view,
                       const std::function<io::TableLayout(const io::RowVisitor&)>& scan) {
   MoveSummary s;
   bool resolved = false;
@@ -79,7 +82,8 @@ MoveSummary summarize(const std::string& field,
         throw InputError({t.path, line, ""}, "data row before the first '# frame' marker");
       s.pmat = t.require("pmat");
       s.x = t.require("x");
-      s.y = t.require("y");
+      s.vertical = t.find("z") >= 0 && view != "plan" ? "z" : "y";
+      s.y = t.require(s.vertical);
       s.field = resolve_field(t, field);
       resolved = true;
     }
@@ -120,13 +124,14 @@ MoveSummary summarize(const std::string& field,
 
 }  // namespace
 
-MoveSummary summarize_move(const std::string& path, const std::string& field) {
-  return summarize(field, [&](const io::RowVisitor& v) { return io::scan_column_file(path, v); });
+MoveSummary summarize_move(const std::string& path, const std::string& field,
+                           const std::string& view) {
+  return summarize(field, view, [&](const io::RowVisitor& v) { return io::scan_column_file(path, v); });
 }
 
 MoveSummary summarize_move_text(const std::string& name, const std::string& text,
-                                const std::string& field) {
-  return summarize(field, [&](const io::RowVisitor& v) { return io::scan_column_text(name, text, v); });
+                                const std::string& field, const std::string& view) {
+  return summarize(field, view, [&](const io::RowVisitor& v) { return io::scan_column_text(name, text, v); });
 }
 
 PlotRanges move_ranges(const MoveSummary& s, double margin) {
@@ -209,7 +214,7 @@ std::string move_script(const MoveSummary& s, const MoveScriptOptions& o) {
     << "set datafile missing NaN\n"
     << "set xrange [x0:x1]\nset yrange [y0:y1]\nset size ratio -1    # equal aspect\n"
     << "set cbrange [c0:c1]\nset cblabel field_label\n"
-    << "set xlabel \"x [m]\"\nset ylabel \"y [m]\"\n"
+    << "set xlabel \"x [m]\"\nset ylabel \"" << s.vertical << " [m]\"\n"
     << "set style fill solid noborder\n"
     << "set palette defined (0 \"#440154\", 1 \"#3b528b\", 2 \"#21918c\", 3 \"#5ec962\", 4 \"#fde725\")\n\n";
   g << "# One frame: boundary particles (pmat 0) grey and small, material coloured by the field.\n"

@@ -17,6 +17,7 @@ struct MoveField {
   std::string name;       // 'velocity', 'pressure' or the column name given
   std::string label;      // for the colour box: '|v| [m/s]'
   std::size_t a = 0, b = 0;  // 0-based columns: vx, vy for Speed; the column for Column
+  int c = -1;                // vz for the Speed of a 3D run, -1 in 2D
 
   double value(const double* row) const;
   // The same value as a gnuplot expression over column(N) (1-based).
@@ -30,7 +31,8 @@ MoveField resolve_field(const io::TableLayout& table, const std::string& field);
 // What the script needs to know about a MOVE.MGF, from one pass over it.
 struct MoveSummary {
   io::TableLayout table;
-  std::size_t pmat = 0, x = 0, y = 0;  // 0-based columns
+  std::size_t pmat = 0, x = 0, y = 0;  // 0-based columns of the drawn axes
+  std::string vertical = "y";          // the column drawn upwards: y (2D, a 3D plan view) or z
   MoveField field;
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0;  // every particle of every frame
   bool has_material = false;
@@ -39,9 +41,12 @@ struct MoveSummary {
   double spacing = 0;  // median nearest-neighbour distance of material particles, frame 0
 };
 
-MoveSummary summarize_move(const std::string& path, const std::string& field);
+// `view` of a 3D MOVE.MGF (one with a z column): "section" draws x-z (every y on top of each
+// other), "plan" x-y; a 2D file is drawn x-y whatever the view.
+MoveSummary summarize_move(const std::string& path, const std::string& field,
+                           const std::string& view = "section");
 MoveSummary summarize_move_text(const std::string& name, const std::string& text,
-                                const std::string& field);
+                                const std::string& field, const std::string& view = "section");
 
 // Median nearest-neighbour distance over (a sample of at most `sample` of) the points; 0 for
 // fewer than two distinct points. Sizes the drawn particles.

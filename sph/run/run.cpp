@@ -18,6 +18,7 @@
 #include "sph/output/force_file.h"
 #include "sph/output/move_file.h"
 #include "sph/output/step_file.h"
+#include "sph/output/vtk_file.h"
 #include "sph/run/health_check.h"
 #include "sph/run/interrupt.h"
 
@@ -38,7 +39,8 @@ std::string duration(double s) {
 }
 
 // Throws NumericalError naming the first particle whose state is not finite.
-void check_finite(const ParticleSet& s, long step, double time) {
+template <int D>
+void check_finite(const ParticleSetOf<D>& s, long step, double time) {
   const int n = s.size();
   int bad = -1;
   const char* what = "";
@@ -67,16 +69,45 @@ double peak_memory_mib() {
   return u.ru_maxrss / 1024.0;  // ru_maxrss is in KiB on Linux
 }
 
+template <int D>
 struct Box {
-  Vec2 lo{1e300, 1e300}, hi{-1e300, -1e300};
-  void add(Vec2 p) {
-    lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
-    hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  using V = Vec<D>;
+  V lo, hi;
+  Box() {
+    for (int c = 0; c < D; ++c) lo[c] = 1e300, hi[c] = -1e300;
   }
-  bool contains(Vec2 p) const { return p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y; }
+  void add(const V& p) {
+    for (int c = 0; c < D; ++c) {
+      lo[c] = std::min(lo[c], p[c]);
+      hi[c] = std::max(hi[c], p[c]);
+    }
+  }
+  bool contains(const V& p) const {
+    for (int c = 0; c < D; ++c)
+      if (!(p[c] >= lo[c] && p[c] <= hi[c])) return false;
+    return true;
+  }
+  double largest_side() const {
+    double l = 0.0;
+    for (int c = 0; c < D; ++c) l = std::max(l, hi[c] - lo[c]);
+    return l;
+  }
+  void grow(double d) {
+    for (int c = 0; c < D; ++c) lo[c] -= d, hi[c] += d;
+  }
 };
 
-double material_mass(const ParticleSet& s) {
+template <int D>
+std::string point_text(const Vec<D>& x) {
+  std::ostringstream os;
+  os << "(";
+  for (int c = 0; c < D; ++c) os << (c ? ", " : "") << x[c];
+  os << ")";
+  return os.str();
+}
+
+template <int D>
+double material_mass(const ParticleSetOf<D>& s) {
   double m = 0.0;
   for (int i = 0; i < s.size(); ++i)
     if (!s.is_boundary(i)) m += s.m[i];
@@ -84,7 +115,8 @@ double material_mass(const ParticleSet& s) {
 }
 
 // The index of the particle with this id, -1 when it is not in the set.
-int index_of(const ParticleSet& s, int id) {
+template <int D>
+int index_of(const ParticleSetOf<D>& s, int id) {
   for (int i = 0; i < s.size(); ++i)
     if (s.id[i] == id) return i;
   return -1;
@@ -92,7 +124,8 @@ int index_of(const ParticleSet& s, int id) {
 
 // Outflow: removes the particles marked in `gone`, restarts the scheme's neighbour state on
 // the smaller set and points the STEP.DAT tracks (track_index) at their particles' new indices.
-void remove_outflow(ParticleSet& s, const std::vector<char>& gone, schemes::Scheme& scheme,
+template <int D>
+void remove_outflow(ParticleSetOf<D>& s, const std::vector<char>& gone, schemes::SchemeOf<D>& scheme,
                     output::StepFile& stepf, const std::vector<Track>& tracks,
                     std::vector<int>& track_index, std::ostream* log, const std::string& caller,
                     long step, double time) {
@@ -148,13 +181,13 @@ void health_check(const ParticleSet& s, const Parameters& p, const RunOptions& o
   if (opt.warn) *opt.warn << opt.caller << ": " << buf << "\n" << std::flush;
 }
 
-}  // namespace
-
-RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHeader& start,
-                          const RunOptions& opt) {
+template <int D>
+RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHeader& start,
+                    const RunOptions& opt) {
   using clock = std::chrono::steady_clock;
+  using V = Vec<D>;
   std::ostream* log = opt.log;
-  std::unique_ptr<schemes::Scheme> scheme = model::build_scheme(p);
+  std::unique_ptr<schemes::SchemeOf<D>> scheme = model::build_scheme<D>(p);
   scheme->prepare(s);
   int n = s.size();
   RunSummary sum;
@@ -163,7 +196,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
 
   if (log) {
     *log << opt.caller << ": " << mode_family(p.mode) << "=" << mode_value(p.mode) << " ("
-         << mode_name(p.mode) << "), " << n << " particles (" << s.material_count()
+         << mode_name(p.mode) << "), " << D << "D, " << n << " particles (" << s.material_count()
          << " material), " << p.steps << " steps of " << p.dt << " s, scheme: " << scheme->name()
          << "\n  terms:";
     for (const std::string& t : scheme->terms()) *log << "\n    " << t;
@@ -172,12 +205,9 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
 
   // The domain: the initial bounding box of every particle, grown by its own size and by the
   // kernel support. A particle beyond it has left every wall behind.
-  Box box;
+  Box<D> box;
   for (int i = 0; i < n; ++i) box.add(s.x[i]);
-  const double grow = 0.5 * std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y) +
-                      10.0 * p.smoothing_length;
-  box.lo = box.lo - Vec2{grow, grow};
-  box.hi = box.hi + Vec2{grow, grow};
+  box.grow(0.5 * box.largest_side() + 10.0 * p.smoothing_length);
 
   std::vector<int> track_index;
   for (const Track& t : p.tracks) {
@@ -192,25 +222,38 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
 
   // Appending after a restart: the earlier tables are kept up to the restart step.
   const long resume = opt.append ? start.step : -1;
-  output::MoveFile move(join(opt.dir, "MOVE.MGF"), p.mode, opt.provenance, resume);
+  output::MoveFile move(join(opt.dir, "MOVE.MGF"), p.mode, opt.provenance, resume, D);
+  // ParaView frames beside MOVE.MGF (VTK 1): MOVE.pvd and MOVE_NNNNN.vtu; a restart that
+  // appends starts its own series, MOVE_from<step>.pvd, so that the earlier frames stay.
+  std::optional<output::VtkSeries> vtk;
+  if (p.vtk)
+    vtk.emplace(opt.dir, resume >= 0 ? "MOVE_from" + std::to_string(resume) : std::string("MOVE"),
+                p.mode);
   output::StepFile stepf(join(opt.dir, "STEP.DAT"), p.mode, p.tracks, track_index, opt.provenance,
-                         resume);
+                         resume, D);
   std::optional<output::ForceFile> force;
   if (!p.gauges.empty())
     force.emplace(join(opt.dir, "FORCE.DAT"), p.gauges, opt.provenance, resume);
   // FORCE.DAT holds the mean gauge force over each output interval, as a load cell reads it:
   // the force of a single step carries the projection's step-to-step pressure noise (one
   // sample in 20 steps put a resting tank's side-wall force 4 % off its mean).
-  std::vector<Vec2> force_sum(p.gauges.size());
+  std::vector<V> force_sum(p.gauges.size());
   double force_time = 0.0;
 
   long step = start.step;
   double time = start.time;
+  auto write_frame = [&] {
+    move.write_frame(s, step, time);
+    if (vtk) {
+      vtk->write_frame(s, step, time);
+      vtk->commit();
+    }
+  };
   // The frame of the start; an appended run has it only when its step is an output step (the
   // frames follow the absolute step count, so that a resumed run writes those of an unbroken one).
   if (!opt.append || step % p.output_every == 0) {
     scheme->prepare_output(s);
-    move.write_frame(s, step, time);
+    write_frame();
     stepf.write(s, step, time);
   }
 
@@ -254,7 +297,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         ++taken;
         check_finite(s, step + 1, time + done);
         if (force) {
-          const std::vector<Vec2>& gf = scheme->gauge_forces();
+          const std::vector<V>& gf = scheme->gauge_forces();
           for (std::size_t g = 0; g < force_sum.size(); ++g) force_sum[g] += gf[g] * h;
           force_time += h;
         }
@@ -287,8 +330,8 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
         if (box.contains(s.x[i])) continue;
         if (!p.outflow) {
           std::ostringstream os;
-          os << "particle left the domain at (" << s.x[i].x << ", " << s.x[i].y
-             << "); the walls do not contain the material (scene key 'outflow 1' lets it leave)";
+          os << "particle left the domain at " << point_text<D>(s.x[i])
+             << "; the walls do not contain the material (scene key 'outflow 1' lets it leave)";
           throw NumericalError(step, time, s.id[i], os.str());
         }
         if (gone.empty()) gone.assign(n, 0);
@@ -306,21 +349,22 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
       }
       const bool output_step = step % p.output_every == 0 || k == p.steps;
       if (output_step) {
-        if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
+        if constexpr (D == 2)
+          if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
         scheme->prepare_output(s);
-        move.write_frame(s, step, time);
+        write_frame();
         stepf.write(s, step, time);
         if (force && force_time > 0) {
-          for (Vec2& f : force_sum) f = f / force_time;
-          force->write(step, time, force_sum);
-          std::fill(force_sum.begin(), force_sum.end(), Vec2{});
+          for (V& f : force_sum) f = f / force_time;
+          if constexpr (D == 2) force->write(step, time, force_sum);
+          std::fill(force_sum.begin(), force_sum.end(), V{});
           force_time = 0.0;
         }
       }
       if (const int sig = pending_interrupt()) {
         if (!output_step) {
           scheme->prepare_output(s);
-          move.write_frame(s, step, time);
+          write_frame();
           stepf.write(s, step, time);
         }
         sum.interrupted_by = sig;
@@ -365,7 +409,7 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
   stepf.commit(stop_note);
   if (force) force->commit(stop_note);
   if (opt.write_restart)
-    io::write_state(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time}, opt.provenance);
+    io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time}, opt.provenance);
   if (log) {
     char line[512];
     std::snprintf(line, sizeof line,
@@ -384,6 +428,18 @@ RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHe
            << " kg/m\n";
   }
   return sum;
+}
+
+}  // namespace
+
+RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHeader& start,
+                          const RunOptions& options) {
+  return run_loop<2>(p, s, start, options);
+}
+
+RunSummary run_simulation(const Parameters& p, ParticleSet3& s, const io::StateHeader& start,
+                          const RunOptions& options) {
+  return run_loop<3>(p, s, start, options);
 }
 
 }  // namespace sph::run

@@ -38,8 +38,8 @@ struct RunSummary {
   // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
   // step is sub-stepped, and its rest split again, whenever the bound falls below it.
   double worst_step_ratio = 0.0;
-  int interrupted_by = 0;
-  int warnings = 0;             // health warnings issued       // SIGINT / SIGTERM that ended the run early, 0 if none
+  int interrupted_by = 0;       // SIGINT / SIGTERM that ended the run early, 0 if none
+  int warnings = 0;             // health warnings issued
   long wall_corrections = 0;
   int particles = 0;
   std::size_t particle_bytes = 0;
@@ -48,7 +48,10 @@ struct RunSummary {
   double outflow_mass = 0.0;    // their mass [kg/m]
 };
 
+// The same loop for a 2D and a 3D particle set.
 RunSummary run_simulation(const Parameters& p, ParticleSet& s, const io::StateHeader& start,
+                          const RunOptions& options);
+RunSummary run_simulation(const Parameters& p, ParticleSet3& s, const io::StateHeader& start,
                           const RunOptions& options);
 
 }  // namespace sph::run

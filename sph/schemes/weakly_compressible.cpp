@@ -52,7 +52,9 @@ template <int D>
 
 void WeaklyCompressibleOf<D>::build_pairs(const Particles& s) {
   verlet_.update(s.x);
-  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
+  // No term of this scheme reads a pair of two wall particles (the wall state is extrapolated
+  // from the fluid, the fluid terms loop over fluid rows): they are left out of the list.
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_, &wall_);
 }
 template <int D>
 
@@ -62,7 +64,9 @@ void WeaklyCompressibleOf<D>::prepare(Particles& s) {
   diffusion_ = {p_.density_diffusion, h_, eos_.c0, p_.density, g_};
   const int n = s.size();
   active_.assign(n, 0);
+  wall_.assign(n, 0);
   for (int i = 0; i < n; ++i) active_[i] = !s.is_boundary(i);
+  for (int i = 0; i < n; ++i) wall_[i] = s.is_boundary(i);
   mu_.assign(n, p_.viscosity);
   c_.assign(n, eos_.c0);
   verlet_.invalidate();

@@ -61,7 +61,7 @@ class WeaklyCompressibleOf : public SchemeOf<D> {
   physics::MonaghanViscosity av_;
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
-  std::vector<char> active_;
+  std::vector<char> active_, wall_;
   std::vector<V> acc_;
   std::vector<double> drho_, mu_, c_;
   std::vector<V> gauge_force_;

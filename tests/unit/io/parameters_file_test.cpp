@@ -53,6 +53,8 @@ sph::Parameters distinct(sph::Mode mode) {
   p.substep = 0;
   p.outflow = 1;
   p.stop_on_warning = 1;
+  p.dimension = 2;  // 3 is a water-only key (ThreeDimensionalWaterRoundTrips)
+  p.vtk = 1;
   p.scheme = "weakly-compressible";
   p.wall_stress = "extrapolated";
   p.sound_speed = 31.25;
@@ -100,6 +102,25 @@ TEST(ParametersFile, RoundTripEveryMode) {
   }
 }
 
+TEST(ParametersFile, ThreeDimensionalWaterRoundTrips) {
+  sph::test::ScratchDir dir;
+  sph::Parameters p = distinct(sph::Mode::Water);
+  p.dimension = 3;
+  p.gy = 0.0;
+  p.gz = -9.81;
+  p.gauges.clear();
+  ASSERT_TRUE(sph::check_parameters(p).empty());
+  sph::io::write_parameters(dir.file("2.dat"), p, "test");
+  const sph::Parameters r = sph::io::read_parameters(dir.file("2.dat"));
+  EXPECT_EQ(r.dimension, 3);
+  EXPECT_EQ(r.gz, -9.81);
+  // The other modes and the projection scheme are 2D in this version: refused with NDIM.
+  p.scheme = "projection";
+  const auto problems = sph::check_parameters(p);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems[0].rfind("NDIM", 0), 0u) << problems[0];
+}
+
 TEST(ParametersFile, DefaultsForOmittedFieldsAndFortranNumbers) {
   sph::test::ScratchDir dir;
   const auto p = sph::io::read_parameters(
@@ -130,7 +151,7 @@ TEST(ParametersFile, BadLinesNameFileLineAndField) {
                      "missing");
   // Bad values found by the physical checks.
   EXPECT_INPUT_ERROR(read(head + "-1 ETA\n"), f, "ETA");
-  EXPECT_INPUT_ERROR(read(head + "'wendland' KERNEL\n"), f, "KERNEL", "unknown kernel");
+  EXPECT_INPUT_ERROR(read(head + "'quintic' KERNEL\n"), f, "KERNEL", "unknown kernel");
   // Tracks and gauges.
   EXPECT_INPUT_ERROR(read(head + "2 NTRACK\n5 TRACK a\n"), f, "field 'TRACK'", "file ends");
   EXPECT_INPUT_ERROR(read(head + "1 NTRACK\n5000 TRACK a\n"), f, "TRACK", "is not a particle");

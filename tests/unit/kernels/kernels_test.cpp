@@ -87,6 +87,9 @@ TEST(Kernels, CompactKernelsIntegrateToOneIn1D2D3D) {
   check_normalised<WithDim<k::CubicSpline, 1>>(0.0, "cubic");
   check_normalised<WithDim<k::CubicSpline, 2>>(0.0, "cubic");
   check_normalised<WithDim<k::CubicSpline, 3>>(0.0, "cubic");
+  check_normalised<WithDim<k::Wendland, 1>>(0.0, "wendland");
+  check_normalised<WithDim<k::Wendland, 2>>(0.0, "wendland");
+  check_normalised<WithDim<k::Wendland, 3>>(0.0, "wendland");
   // Compactly supported: exactly one, to quadrature accuracy.
   EXPECT_NEAR(integral_of(WithDim<k::BSpline, 2>(1.0)), 1.0, 1e-10);
   EXPECT_NEAR(integral_of(WithDim<k::CubicSpline, 3>(1.0)), 1.0, 1e-10);
@@ -151,6 +154,15 @@ TEST(Kernels, DerivativeMatchesFiniteDifference) {
   check_derivative(k::SuperGauss<2>(h), "supergauss 2D");
   check_derivative(k::SuperGauss<3>(h), "supergauss 3D");
   check_derivative(k::Exponential<2>(h), "exponential 2D");
+  check_derivative(k::Wendland<1>(h), "wendland 1D");
+  check_derivative(k::Wendland<2>(h), "wendland 2D");
+  check_derivative(k::Wendland<3>(h), "wendland 3D");
+  // W_gradient gives W and dW/dr / r to round-off.
+  const k::Wendland<3> w(h);
+  double wv, g;
+  w.W_gradient(0.7 * h, wv, g);
+  EXPECT_NEAR(wv, w.W(0.7 * h), 1e-12 * w.W(0.0));
+  EXPECT_NEAR(g, w.dWdr(0.7 * h) / (0.7 * h), 1e-9 * std::abs(g));
 }
 
 TEST(Kernels, SignAndSupport) {
@@ -167,6 +179,7 @@ TEST(Kernels, SignAndSupport) {
   nonnegative(k::CubicSpline<2>(h), "cubic");
   nonnegative(k::Gauss<2>(h), "gauss");
   nonnegative(k::Exponential<2>(h), "exponential");
+  nonnegative(k::Wendland<3>(h), "wendland");
   // The super Gauss kernel changes sign at s^2 = d/2 + 1 (a higher-order kernel).
   EXPECT_GT(k::SuperGauss<2>(h).W(1.41 * h), 0.0);
   EXPECT_LT(k::SuperGauss<2>(h).W(1.42 * h), 0.0);
@@ -193,7 +206,7 @@ TEST(Kernels, SignAndSupport) {
 
 TEST(Kernels, MakeKernelByName) {
   const std::string names = k::kernel_names();
-  for (const char* name : {"bspline", "cubic", "gauss", "supergauss", "exponential"}) {
+  for (const char* name : {"bspline", "cubic", "gauss", "supergauss", "exponential", "wendland"}) {
     k::Kernel2 kernel;
     EXPECT_TRUE(k::make_kernel(name, 0.03, kernel)) << name;
     EXPECT_DOUBLE_EQ(k::h_of(kernel), 0.03) << name;
@@ -202,7 +215,7 @@ TEST(Kernels, MakeKernelByName) {
   }
   k::Kernel2 kernel;
   EXPECT_DOUBLE_EQ(k::support_of(k::Kernel2(k::Gauss<2>(0.5))), 1.5);
-  for (const char* bad : {"", "Bspline", "wendland", "gauss ", "spline"})
+  for (const char* bad : {"", "Bspline", "quintic", "gauss ", "spline"})
     EXPECT_FALSE(k::make_kernel(bad, 0.03, kernel)) << "'" << bad << "'";
 }
 
