@@ -49,6 +49,10 @@ std::vector<ParameterField> make_table() {
        kAll, false, INTEGER(substep)},
       {"OUTFLOW", "outflow", "-", "1: material leaving the domain is removed (an open end), 0: stop",
        FieldKind::Integer, kAll, false, INTEGER(outflow)},
+      {"CKPTMIN", "checkpoint_minutes", "min", "checkpoint (CHECKPOINT.DAT) every this many minutes of wall time, 0 = never",
+       FieldKind::Real, kAll, false, REAL(checkpoint_minutes)},
+      {"CKPTSTEPS", "checkpoint_every", "steps", "checkpoint every this many steps, 0 = never",
+       FieldKind::Integer, kAll, false, INTEGER(checkpoint_every)},
       {"VTK", "vtk", "-", "1: also write ParaView frames MOVE.pvd + MOVE_NNNNN.vtu (VTK XML), 0: none",
        FieldKind::Integer, kAll, false, INTEGER(vtk)},
       {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing, EP modes) stops the run",
@@ -164,6 +168,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
        "scheme, Bingham and the solid modes are 2D)");
   need(p.dimension != 3 || p.gauges.empty(), "NGAUGE", "force gauges are 2D only in this version");
   need(p.vtk == 0 || p.vtk == 1, "VTK", "must be 0 or 1");
+  need(p.checkpoint_minutes >= 0, "CKPTMIN", "must not be negative (0: no checkpoints by time)");
+  need(p.checkpoint_every >= 0, "CKPTSTEPS", "must not be negative (0: no checkpoints by steps)");
   need(p.stop_on_warning == 0 || p.stop_on_warning == 1, "STOPWARN", "must be 0 or 1");
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",

@@ -34,6 +34,11 @@ struct Parameters {
   std::string kernel = "bspline";
   long substep = 1;                 // 1: sub-step when dt exceeds the stable bound; 0: stop
   long outflow = 0;                 // 1: material leaving the domain is removed; 0: stop
+  // Checkpoints (CHECKPOINT.DAT, the one before kept as CHECKPOINT.1.DAT, the tables so far
+  // put in place): at the first output step after this many minutes of wall time (0: never)
+  // or this many steps (0: never) since the last one.
+  double checkpoint_minutes = 10.0;
+  long checkpoint_every = 0;
   long vtk = 0;                     // 1: ParaView frames (MOVE.pvd, MOVE_NNNNN.vtu) beside MOVE.MGF
   long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
 

@@ -22,7 +22,7 @@ void configure_stream(std::ostream& os) {
 
 namespace {
 
-// Removes the temporary files '.NAME.tmp.PID' of `target` left by processes that no longer
+// Removes the temporary files '.NAME.tmp.PID' (and '.NAME.tmp.PID.pub', of publish()) of `target` left by processes that no longer
 // run (a run killed by SIGKILL or a power cut); those of a live process are left alone.
 void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
   const std::string prefix = "." + name + ".tmp.";
@@ -31,7 +31,9 @@ void remove_stale_temporaries(const fs::path& dir, const std::string& name) {
        it.increment(ec)) {
     const std::string f = it->path().filename().string();
     if (f.rfind(prefix, 0) != 0) continue;
-    const std::string pid_text = f.substr(prefix.size());
+    std::string pid_text = f.substr(prefix.size());
+    if (pid_text.size() > 4 && pid_text.compare(pid_text.size() - 4, 4, ".pub") == 0)
+      pid_text.resize(pid_text.size() - 4);
     if (pid_text.empty() || pid_text.find_first_not_of("0123456789") != std::string::npos) continue;
     const long pid = std::stol(pid_text);
     if (pid == static_cast<long>(::getpid())) continue;
@@ -61,6 +63,20 @@ AtomicFile::~AtomicFile() {
     out_.close();
     boost::system::error_code ec;
     fs::remove(temp_, ec);
+  }
+}
+
+void AtomicFile::publish() {
+  out_.flush();
+  if (!out_) throw InputError({path_, 0, ""}, "write failed (disk full?)");
+  const std::string copy = temp_ + ".pub";
+  boost::system::error_code ec;
+  fs::copy_file(temp_, copy, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(copy, path_, ec);
+  if (ec) {
+    boost::system::error_code rm;
+    fs::remove(copy, rm);
+    throw InputError({path_, 0, ""}, "cannot publish the file so far: " + ec.message());
   }
 }
 

@@ -17,6 +17,9 @@ class AtomicFile {
   const std::string& path() const { return path_; }
   // Flushes, checks the stream and renames the temporary file over the target.
   void commit();
+  // Puts a copy of what was written so far at the target (atomically: a copy renamed into
+  // place) and goes on writing: a checkpoint's tables, which a run killed later still leaves.
+  void publish();
 
  private:
   std::string path_;

@@ -19,6 +19,8 @@ class ForceFile {
             const std::string& provenance, long resume_step = -1);
   void write(long step, double time, const std::vector<Vec2>& force);
   void commit(const std::string& note = "");
+  // The rows so far at the file's name, the run going on (a checkpoint).
+  void publish() { file_.publish(); }
 
  private:
   io::AtomicFile file_;

@@ -24,6 +24,8 @@ class MoveFile {
   void write_frame(const ParticleSetOf<D>& s, long step, double time);
   // Appends a closing note (e.g. why the run stopped) and renames the file into place.
   void commit(const std::string& note = "");
+  // The rows so far at the file's name, the run going on (a checkpoint).
+  void publish() { file_.publish(); }
   int frames() const { return frames_; }
 
  private:

@@ -26,6 +26,8 @@ class StepFile {
   // is gone (its rows stop).
   void reindex(const std::vector<int>& index) { index_ = index; }
   void commit(const std::string& note = "");
+  // The rows so far at the file's name, the run going on (a checkpoint).
+  void publish() { file_.publish(); }
 
  private:
   io::AtomicFile file_;

@@ -21,6 +21,7 @@
 #include "sph/output/vtk_file.h"
 #include "sph/run/health_check.h"
 #include "sph/run/interrupt.h"
+#include "sph/run/status.h"
 
 namespace sph::run {
 
@@ -258,6 +259,28 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   }
 
   const auto t0 = clock::now();
+  RunStatus status(opt.write_status ? join(opt.dir, "STATUS") : std::string());
+  status.running(step, start.step + p.steps, time);
+  // Checkpoints (at output steps, so that a resumed run appends exactly the frames of an
+  // unbroken one): the tables so far are put in place first, then the state, so that a kill
+  // between the two leaves tables that reach at least the checkpoint's step.
+  auto last_checkpoint = t0;
+  long last_checkpoint_step = step;
+  auto checkpoint = [&] {
+    const double minutes = std::chrono::duration<double>(clock::now() - last_checkpoint).count() / 60.0;
+    const bool by_time = p.checkpoint_minutes > 0 && minutes >= p.checkpoint_minutes;
+    const bool by_steps = p.checkpoint_every > 0 && step - last_checkpoint_step >= p.checkpoint_every;
+    if (!opt.checkpoints || !(by_time || by_steps)) return;
+    move.publish();
+    stepf.publish();
+    if (force) force->publish();
+    const std::string ck = join(opt.dir, "CHECKPOINT.DAT");
+    std::rename(ck.c_str(), join(opt.dir, "CHECKPOINT.1.DAT").c_str());  // the one before
+    io::write_state<D>(ck, s, p.mode, {step, time}, opt.provenance);
+    last_checkpoint = clock::now();
+    last_checkpoint_step = step;
+    ++sum.checkpoints;
+  };
   long solver_its = 0, solver_calls = 0, last_nsub = 1;
   double particle_steps = 0.0;
   std::vector<char> gone;
@@ -360,6 +383,8 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
           std::fill(force_sum.begin(), force_sum.end(), V{});
           force_time = 0.0;
         }
+        checkpoint();
+        status.running(step, start.step + p.steps, time);
       }
       if (const int sig = pending_interrupt()) {
         if (!output_step) {
@@ -373,6 +398,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
            << step << " (t = " << time << " s); resume with --restart RESTART.DAT";
         stop_note = os.str();
         if (log) *log << opt.caller << ": " << stop_note << "\n";
+        status.stopped(stop_note.substr(std::string("run stopped: ").size()));
         break;
       }
       if (log && (k % p.screen_every == 0 || k == p.steps)) {
@@ -394,6 +420,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     move.commit(stop_note);
     stepf.commit(stop_note);
     if (force) force->commit(stop_note);
+    status.stopped(std::string("stopped: ") + e.what());
     throw;
   }
   sum.wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -410,17 +437,18 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   if (force) force->commit(stop_note);
   if (opt.write_restart)
     io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time}, opt.provenance);
+  if (!sum.interrupted_by) status.finished(step, time, sum.wall);
   if (log) {
     char line[512];
     std::snprintf(line, sizeof line,
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
                   "solver iterations/step %.1f  implicit viscous steps %ld  wall corrections %ld  "
-                  "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d\n",
+                  "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d  checkpoints %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations, sum.implicit_steps,
                   sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
-                  sum.warnings);
+                  sum.warnings, sum.checkpoints);
     *log << line;
     if (p.outflow)
       *log << "outflow: " << sum.outflow_particles << " particles left the domain, "

@@ -3,7 +3,8 @@
 // when the 2.dat step is too large (or stops with the reason when SUBSTEP = 0), checks every
 // step for non-finite values and particles leaving the domain, writes MOVE.MGF, STEP.DAT and
 // FORCE.DAT (only when the scene has gauges) every NOUT steps, a progress line every NSCREEN
-// steps on the log stream, and the restart state at the end.
+// steps on the log stream, checkpoints (CKPTMIN / CKPTSTEPS) with the tables so far put in
+// place, the STATUS file, and the restart state at the end.
 #include <iosfwd>
 #include <string>
 
@@ -23,6 +24,8 @@ struct RunOptions {
   // A restart that continues the earlier run's MOVE.MGF, STEP.DAT and FORCE.DAT (their frames
   // and rows before the restart step are kept) instead of starting new ones.
   bool append = false;
+  bool checkpoints = true;        // CHECKPOINT.DAT by CKPTMIN / CKPTSTEPS
+  bool write_status = true;       // the STATUS file (sph/run/status.h)
 };
 
 struct RunSummary {
@@ -40,6 +43,7 @@ struct RunSummary {
   double worst_step_ratio = 0.0;
   int interrupted_by = 0;       // SIGINT / SIGTERM that ended the run early, 0 if none
   int warnings = 0;             // health warnings issued
+  int checkpoints = 0;          // CHECKPOINT.DAT written
   long wall_corrections = 0;
   int particles = 0;
   std::size_t particle_bytes = 0;

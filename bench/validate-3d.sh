@@ -1,0 +1,39 @@
+#!/bin/sh
+# The 3D validations (docs/validation-3d.md), called by bench/validate.sh: the tank at rest
+# and the dam break in a 3D channel at 1 cm and 5 mm, each against theory or experiment and
+# the channel's front against the 2D run of the same section, spacing, kernel and h.
+set -eu
+B=$1; OUT=$2; V=${3:-/dev/null}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+. "$ROOT/bench/common.sh"
+for s in tank-3d dambreak-3d; do ensure_run "$B" "$OUT" $s; done
+echo "== tank-3d: pressure against rho g (H - z), spurious speeds against sqrt(g H)"
+check_measure "$V" tank-3d-pressure 0.02 pressure_rms_error_largest_frame 2 "$B/validate" hydrostatic "$OUT/tank-3d"
+check_measure "$V" tank-3d-speed 0.02 max_velocity_over_sqrt_gH 2 "$B/validate" hydrostatic "$OUT/tank-3d"
+# The channel at 5 mm (63,008 particles, 2-4 minutes on 2 threads) and the 2D sections.
+d5="$OUT/dambreak-3d-5mm"
+if [ ! -f "$d5/MOVE.MGF" ] || [ "$ROOT/data/dambreak-3d/scene.txt" -nt "$d5/MOVE.MGF" ]; then
+  run_scene "$B" "$ROOT/data/dambreak-3d/scene.txt" "$d5" spacing=0.005 dt=5e-4 steps=600 output_every=20
+fi
+for dx in 0.01 0.005; do
+  d2="$OUT/dambreak-3d-section-$dx"
+  sed -e '/^dimension/d' -e '/^width/d' -e 's/^gravity 0 0 -9.8/gravity 0 -9.8/' \
+    "$ROOT/data/dambreak-3d/scene.txt" > "$OUT/dambreak-3d-section.txt"
+  printf 'kernel wendland\nsmoothing_ratio 1.5\n' >> "$OUT/dambreak-3d-section.txt"
+  case $dx in 0.01) n=300 dt=1e-3 ;; *) n=600 dt=5e-4 ;; esac
+  run_scene "$B" "$OUT/dambreak-3d-section.txt" "$d2" spacing=$dx dt=$dt steps=$n output_every=$((n / 30))
+done
+for run in "$OUT/dambreak-3d:0.01:0.08" "$d5:0.005:0.03"; do
+  d=${run%%:*}; rest=${run#*:}; dx=${rest%%:*}; bound=${rest#*:}
+  echo "== dambreak-3d at $dx m: Martin and Moyce (1952)"
+  check_case "$V" "dambreak-3d-$dx" 0.15 "$B/validate" martin-moyce "$d"
+  "$B/validate" martin-moyce "$d" --series "$d/mm.txt" > /dev/null
+  "$B/validate" martin-moyce "$OUT/dambreak-3d-section-$dx" --series "$d/mm2d.txt" > /dev/null
+  diff=$(paste "$d/mm.txt" "$d/mm2d.txt" | awk '!/^#/ && $1 > 0.1 {d = $3 / $8 - 1; if (d < 0) d = -d; if (d > m) m = d} END {printf "%.4f", m}')
+  echo "front_vs_2D $diff (largest relative difference of the front Z after 0.1 s)"
+  if awk -v x="$diff" -v b="$bound" 'BEGIN{exit !(x <= b)}'; then
+    echo "   -> PASS (front_vs_2D $diff, bound $bound)"; echo "PASS dambreak-3d-vs-2d-$dx" >> "$V"
+  else
+    echo "   -> FAIL (front_vs_2D $diff, bound $bound)"; echo "FAIL dambreak-3d-vs-2d-$dx" >> "$V"
+  fi
+done
