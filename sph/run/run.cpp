@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include "sph/core/error.h"
 #include "sph/model/build_scheme.h"
@@ -274,8 +275,13 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     move.publish();
     stepf.publish();
     if (force) force->publish();
+    // The one before becomes CHECKPOINT.1.DAT through a hard link renamed into place, and the
+    // new one replaces CHECKPOINT.DAT by a rename: at no moment is there no CHECKPOINT.DAT.
     const std::string ck = join(opt.dir, "CHECKPOINT.DAT");
-    std::rename(ck.c_str(), join(opt.dir, "CHECKPOINT.1.DAT").c_str());  // the one before
+    const std::string ck1 = join(opt.dir, "CHECKPOINT.1.DAT");
+    const std::string link_tmp = ck1 + ".link";
+    std::remove(link_tmp.c_str());
+    if (::link(ck.c_str(), link_tmp.c_str()) == 0) std::rename(link_tmp.c_str(), ck1.c_str());
     io::write_state<D>(ck, s, p.mode, {step, time}, opt.provenance);
     last_checkpoint = clock::now();
     last_checkpoint_step = step;

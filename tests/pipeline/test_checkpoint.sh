@@ -25,12 +25,14 @@ grep -q "^finished: step $total," "$W/whole/STATUS" || fail "STATUS of a finishe
 "$B/dlsph" -C "$W/cut" -q --steps $total --dt 1e-4 2>"$W/cut/log" &
 pid=$!
 for _ in $(seq 600); do [ -f "$W/cut/CHECKPOINT.1.DAT" ] && break; sleep 0.05; done
+[ -f "$W/cut/CHECKPOINT.DAT" ] || fail "CHECKPOINT.1.DAT without CHECKPOINT.DAT"
 kill -KILL $pid 2>/dev/null || fail "the run ended before its second checkpoint"
 wait $pid 2>/dev/null || true
 grep -q "^running: .*pid $pid," "$W/cut/STATUS" || fail "STATUS after SIGKILL: $(cat "$W/cut/STATUS")"
 n=$(sed -n 's/^# state: step \([0-9]*\) .*/\1/p' "$W/cut/CHECKPOINT.DAT")
 n1=$(sed -n 's/^# state: step \([0-9]*\) .*/\1/p' "$W/cut/CHECKPOINT.1.DAT")
-[ $((n - n1)) = 500 ] || fail "checkpoints at steps $n1 and $n, expected 500 apart"
+# 500 apart, or equal when the kill fell between keeping the old one and writing the new one.
+[ $((n - n1)) = 500 ] || [ "$n" = "$n1" ] || fail "checkpoints at steps $n1 and $n, expected 500 apart"
 last=$(grep '^# frame' "$W/cut/MOVE.MGF" | tail -1 | awk '{print $5}')
 [ "$last" -ge "$n" ] || fail "MOVE.MGF ends at step $last, before the checkpoint at $n"
 echo "killed after the checkpoint at step $n (MOVE.MGF in place up to step $last)"
