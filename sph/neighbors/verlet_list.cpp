@@ -7,7 +7,7 @@
 namespace sph::neighbors {
 
 template <class V>
-bool VerletListOf<V>::update(const std::vector<V>& x) {
+bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* skip) {
   bool rebuild = !built_ || x.size() != x_at_build_.size();
   if (!rebuild) {
     const double limit2 = 0.25 * skin_ * skin_;
@@ -19,6 +19,20 @@ bool VerletListOf<V>::update(const std::vector<V>& x) {
   }
   if (!rebuild) return false;
   cell_search(x, radius_ + skin_, rows_);
+  if (skip && !skip->empty()) {
+    // In place: each row keeps its candidates that are not both flagged, in their order.
+    const char* f = skip->data();
+    const int n = static_cast<int>(x.size());
+    int w = 0;
+    for (int i = 0; i < n; ++i) {
+      const int begin = rows_.offset[i], end = rows_.offset[i + 1];
+      rows_.offset[i] = w;
+      for (int k = begin; k < end; ++k)
+        if (!(f[i] && f[rows_.index[k]])) rows_.index[w++] = rows_.index[k];
+    }
+    rows_.offset[n] = w;
+    rows_.index.resize(w);
+  }
   x_at_build_ = x;
   built_ = true;
   ++builds_;

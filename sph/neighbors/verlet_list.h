@@ -14,8 +14,9 @@ class VerletListOf {
  public:
   VerletListOf(double radius, double skin) : radius_(radius), skin_(skin) {}
   // Rebuilds the candidates when needed (first call, particle count change, displacement);
-  // returns true if it rebuilt.
-  bool update(const std::vector<V>& x);
+  // returns true if it rebuilt. `skip` (optional, one flag per particle): no candidate pair
+  // between two flagged particles (walls, in a scheme that never reads wall-wall pairs).
+  bool update(const std::vector<V>& x, const std::vector<char>* skip = nullptr);
   void invalidate() { built_ = false; }
   const NeighborRows& candidates() const { return rows_; }
   double radius() const { return radius_; }

@@ -51,7 +51,7 @@ std::vector<std::string> WeaklyCompressibleOf<D>::terms() const {
 template <int D>
 
 void WeaklyCompressibleOf<D>::build_pairs(const Particles& s) {
-  verlet_.update(s.x);
+  verlet_.update(s.x, &wall_);
   // No term of this scheme reads a pair of two wall particles (the wall state is extrapolated
   // from the fluid, the fluid terms loop over fluid rows): they are left out of the list.
   neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_, &wall_);
