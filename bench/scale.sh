@@ -3,7 +3,7 @@
 # about 10^3, 10^4, 10^5 and 10^6 particles (SCALE_SIZES to choose; the spacing follows
 # N ~ dx^-2 in 2D, dx^-3 in 3D, the step follows dx) and run for a few steps from its initial
 # state; the rows give particles, steps and sub-steps, wall time (median of SCALE_RUNS runs,
-# 3 by default, 1 for the 10^6 points), particle-steps/s over the sub-steps, pressure
+# 3 by default, one run of a fifth of the steps for the 10^6 points; SCALE_CASES selects cases), particle-steps/s over the sub-steps, pressure
 # iterations per step, peak memory per particle and the threads used. OUT/scale.md holds the
 # table, OUT/scale.png the time per particle-step against N on log-log axes.
 set -eu
@@ -31,24 +31,48 @@ table="$OUT/scale.md.tmp"
 : > "$OUT/scale.dat.tmp"
 echo "$CASES" | while IFS=: read -r label scene dim dx0 dt0 steps extra; do
   [ -n "$label" ] || continue
+  # SCALE_CASES="dambreak-wc dambreak-3d" runs only those cases.
+  if [ -n "${SCALE_CASES:-}" ]; then
+    case " $SCALE_CASES " in *" $label "*) ;; *) continue ;; esac
+  fi
   probe="$OUT/$label/probe"
   mkdir -p "$probe"
   "$B/discretize" "$ROOT/data/$scene/scene.txt" -o "$probe" 2>/dev/null
   n0=$(awk 'NR==1{print $1}' "$probe/2.dat")
+  ratio=$(awk '$2 == "H" {h = $1} $2 == "DX" {d = $1} END {print h / d}' "$probe/2.dat")
+  w0=$(awk '$1 == "width" {print $2}' "$ROOT/data/$scene/scene.txt")
   for target in $SIZES; do
     dx=$(awk -v d="$dx0" -v n0="$n0" -v n="$target" -v D="$dim" 'BEGIN{printf "%.5g", d * (n0 / n) ^ (1 / D)}')
+    # Walls grow as dx^-(D-1), the material as dx^-D: one correction from a trial discretize.
+    trial="$OUT/$label/trial"
+    mkdir -p "$trial"
+    cp "$ROOT/data/$scene/scene.txt" "$trial/scene.txt"
+    set_key "$trial/scene.txt" spacing "$dx"
+    width_of() {  # a 3D scene's width as a whole number of spacings (at least 2)
+      awk -v w="$w0" -v d="$1" 'BEGIN{k = int(w / d + 0.5); if (k < 2) k = 2; printf "%.6g", k * d}'
+    }
+    [ "$dim" = 3 ] && set_key "$trial/scene.txt" width "$(width_of "$dx")"
+    set_key "$trial/scene.txt" smoothing_length "$(awk -v r="$ratio" -v d="$dx" 'BEGIN{printf "%.6g", r * d}')"
+    "$B/discretize" "$trial/scene.txt" -o "$trial" 2>/dev/null
+    nt=$(awk 'NR==1{print $1}' "$trial/2.dat")
+    dx=$(awk -v d="$dx" -v nt="$nt" -v n="$target" -v D="$dim" 'BEGIN{printf "%.5g", d * (nt / n) ^ (1 / D)}')
+    rm -rf "$trial"
     dt=$(awk -v t="$dt0" -v d="$dx" -v d0="$dx0" 'BEGIN{printf "%.4g", t * d / d0}')
-    runs=$RUNS; [ "$target" = 1e6 ] && runs=1
+    # The 10^6 points: one run of a fifth of the steps (at least 2).
+    runs=$RUNS; n=$steps
+    if [ "$target" = 1e6 ]; then runs=1; n=$(( steps / 5 > 2 ? steps / 5 : 2 )); fi
     d="$OUT/$label/N$target"
     # shellcheck disable=SC2086
-    STEPS=$steps bench_point "$runs" "$B" "$ROOT/data/$scene/scene.txt" "$d" spacing=$dx dt=$dt \
-      steps=$steps output_every=$steps screen_every=$steps checkpoint_minutes=0 $extra
+    h=$(awk -v r="$ratio" -v d="$dx" 'BEGIN{printf "%.6g", r * d}')
+    wkey=""; [ "$dim" = 3 ] && wkey="width=$(width_of "$dx")"
+    STEPS=$n bench_point "$runs" "$B" "$ROOT/data/$scene/scene.txt" "$d" spacing=$dx dt=$dt smoothing_length=$h \
+      steps=$n output_every=$n screen_every=$n checkpoint_minutes=0 $extra $wkey
     sub=$(summary_field "$d" sub-steps)
     mib=$(grep '^summary:' "$d/dlsph.log" | sed 's|.*peak memory \([0-9.]*\) MiB.*|\1|')
-    awk -v l="$label" -v D="$dim" -v dx="$dx" -v np="$NP" -v n="$steps" -v sub="$sub" -v w="$W" \
+    awk -v l="$label" -v D="$dim" -v dx="$dx" -v np="$NP" -v n="$n" -v nsub="$sub" -v w="$W" \
         -v its="$ITS" -v mib="$mib" 'BEGIN{
-      ps = np * sub; rate = (w > 0) ? ps / w : 0;
-      printf "| %s | %s | %s | %d | %d | %d | %.3f | %.3g | %.3g | %s | %.0f |\n", l, D, dx, np, n, sub, w, rate, (ps > 0) ? w / ps : 0, its, mib * 1048576 / np
+      ps = np * nsub; rate = (w > 0) ? ps / w : 0;
+      printf "| %s | %s | %s | %d | %d | %d | %.3f | %.3g | %.3g | %s | %.0f |\n", l, D, dx, np, n, nsub, w, rate, (ps > 0) ? w / ps : 0, its, mib * 1048576 / np
     }' >> "$table"
     echo "$label $NP $W $sub" >> "$OUT/scale.dat.tmp"
     tail -1 "$table"
