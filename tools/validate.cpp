@@ -255,8 +255,17 @@ int wall_force(const std::string& dir, sph::cli::Parser& cli) {
     for (const auto& r : b.rows)
       if (r[cpm] != 0) mass += r[cm];
   sph::io::ColumnTable ft(dir + "/FORCE.DAT");
+  // 3D: the vertical force is fz, and the forces are whole [N]: per metre of the width the
+  // material spans across y.
+  const bool three_d = ft.column("fz") >= 0;
   const int ct = ft.require("time"), cg = ft.require("gauge"), cfx = ft.require("fx"),
-            cfy = ft.require("fy");
+            cfy = ft.require(three_d ? "fz" : "fy");
+  double width = 1.0;
+  if (three_d) {
+    double ylo = 1e300, yhi = -1e300;
+    for (const sph::Vec3& x : frames.front().x3) ylo = std::min(ylo, x.y), yhi = std::max(yhi, x.y);
+    width = yhi - ylo + dx;
+  }
   double fs = 0.0, fb = 0.0;
   int ns = 0, nb = 0;
   for (const auto& b : ft.blocks())
@@ -266,9 +275,9 @@ int wall_force(const std::string& dir, sph::cli::Parser& cli) {
       if (static_cast<int>(r[cg]) == gb) { fb += std::abs(r[cfy]); ++nb; }
     }
   if (!ns || !nb) throw sph::InputError({dir + "/FORCE.DAT", 0, "time"}, "no gauge rows after --from");
-  fs /= ns;
-  fb /= nb;
-  const double side_ref = 0.5 * par.density * g * H * H, bed_ref = mass * g;
+  fs /= ns * width;
+  fb /= nb * width;
+  const double side_ref = 0.5 * par.density * g * H * H, bed_ref = mass * g / width;
   const double es = std::abs(fs - side_ref) / side_ref, eb = std::abs(fb - bed_ref) / bed_ref;
   std::printf("# water at rest, depth H = %g m, mean gauge forces from t = %g s [N/m]\n", H, t0);
   std::printf("# columns: measure sph reference relative_error\n");

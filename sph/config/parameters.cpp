@@ -166,7 +166,6 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.dimension != 3 || p.weakly_compressible(), "NDIM",
        "3D runs need mode water with scheme weakly-compressible in this version (the projection "
        "scheme, Bingham and the solid modes are 2D)");
-  need(p.dimension != 3 || p.gauges.empty(), "NGAUGE", "force gauges are 2D only in this version");
   need(p.vtk == 0 || p.vtk == 1, "VTK", "must be 0 or 1");
   need(p.checkpoint_minutes >= 0, "CKPTMIN", "must not be negative (0: no checkpoints by time)");
   need(p.checkpoint_every >= 0, "CKPTSTEPS", "must not be negative (0: no checkpoints by steps)");

@@ -66,6 +66,14 @@ Discretization3 extrude(const Scene& sc, const Discretization& sec) {
     for (int k = 0; k < n2 && rest < 0; ++k)
       if (s2.is_boundary(k) && norm(s2.v[k]) == 0.0) rest = k;
     if (rest < 0) throw InputError({sc.path, 0, "side_walls"}, "needs a wall at rest to copy");
+    // A plate point that lies on a wall particle of the section (the floor's or a wall's
+    // layers, seen end-on) carries that wall's gauge: next to the end walls the load on the
+    // floor and the walls reaches these particles.
+    std::map<std::pair<long, long>, int> section_gauge;
+    for (int k = 0; k < n2; ++k)
+      if (s2.is_boundary(k) && s2.gauge[k] > 0)
+        section_gauge[{std::lround((s2.x[k].x - x0) / dx), std::lround((s2.x[k].y - z0) / dx)}] =
+            s2.gauge[k];
     for (int side = 0; side < 2; ++side)
       for (int layer = 0; layer < wall_layers; ++layer) {
         const double y = side == 0 ? -(layer + 0.5) * dx : sc.width + (layer + 0.5) * dx;
@@ -74,7 +82,8 @@ Discretization3 extrude(const Scene& sc, const Discretization& sec) {
           for (int c = 0; c < nz; ++c) {
             add(rest, {x0 + a * dx, y, z0 + c * dx}, normal);
             s.layer.back() = layer;
-            s.gauge.back() = 0;
+            const auto g = section_gauge.find({a, c});
+            s.gauge.back() = g == section_gauge.end() ? 0 : g->second;
           }
       }
   }

@@ -4,7 +4,8 @@
 // y = (j + 1/2) dx, j = 0 .. width/dx - 1, the section's (x, y) becoming (x, z); with side
 // walls, the two ends y < 0 and y > width get the same number of wall layers as the section's
 // walls, on the section's lattice over the bounding box of its wall particles (normals +y at
-// y = 0 and -y at y = width). Material particles are numbered first (slab by slab, each slab in
+// y = 0 and -y at y = width); a plate particle that lies on a gauged wall particle of the
+// section (end-on) belongs to that gauge. Material particles are numbered first (slab by slab, each slab in
 // the section's order), then the boundary.
 #include "sph/geometry/discretize.h"
 #include "sph/geometry/scene.h"

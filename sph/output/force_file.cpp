@@ -7,9 +7,10 @@
 namespace sph::output {
 
 ForceFile::ForceFile(const std::string& path, const std::vector<std::string>& gauges,
-                     const std::string& provenance, long resume_step)
+                     const std::string& provenance, long resume_step, int dimension)
     : file_(path) {
-  const std::string columns = "# columns: step time[s] gauge fx[N/m] fy[N/m]";
+  const std::string columns = dimension == 3 ? "# columns: step time[s] gauge fx[N] fy[N] fz[N]"
+                                             : "# columns: step time[s] gauge fx[N/m] fy[N/m]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     copy_before_step(path, columns, resume_step, os);
@@ -24,6 +25,15 @@ void ForceFile::write(long step, double time, const std::vector<Vec2>& force) {
   for (std::size_t k = 0; k < force.size(); ++k) {
     const int len = std::snprintf(buf, sizeof buf, "%ld %.8g %zu %.8g %.8g\n", step, time, k + 1,
                                   force[k].x, force[k].y);
+    file_.stream().write(buf, len);
+  }
+}
+
+void ForceFile::write(long step, double time, const std::vector<Vec3>& force) {
+  char buf[200];
+  for (std::size_t k = 0; k < force.size(); ++k) {
+    const int len = std::snprintf(buf, sizeof buf, "%ld %.8g %zu %.8g %.8g %.8g\n", step, time, k + 1,
+                                  force[k].x, force[k].y, force[k].z);
     file_.stream().write(buf, len);
   }
 }

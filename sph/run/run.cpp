@@ -235,7 +235,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
                          resume, D);
   std::optional<output::ForceFile> force;
   if (!p.gauges.empty())
-    force.emplace(join(opt.dir, "FORCE.DAT"), p.gauges, opt.provenance, resume);
+    force.emplace(join(opt.dir, "FORCE.DAT"), p.gauges, opt.provenance, resume, D);
   // FORCE.DAT holds the mean gauge force over each output interval, as a load cell reads it:
   // the force of a single step carries the projection's step-to-step pressure noise (one
   // sample in 20 steps put a resting tank's side-wall force 4 % off its mean).
@@ -385,7 +385,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         stepf.write(s, step, time);
         if (force && force_time > 0) {
           for (V& f : force_sum) f = f / force_time;
-          if constexpr (D == 2) force->write(step, time, force_sum);
+          force->write(step, time, force_sum);
           std::fill(force_sum.begin(), force_sum.end(), V{});
           force_time = 0.0;
         }

@@ -9,6 +9,7 @@
 #  - the tank at rest (data/tank-3d, 1 cm, 1 s): over the last 0.5 s the pressure within 2 %
 #    of rho g (H - z) in every frame and the largest speed under 2 % of sqrt(g H) (the bounds
 #    of the issue; measured 0.68 % and 1.18 %);
+#  - force gauges in 3D (FORCE.DAT fx fy fz [N]) against hydrostatics;
 #  - ParaView output (--vtk): MOVE.pvd and one .vtu per frame with every particle;
 #  - bad input: dimension 4, a 3D scene without width, gravity of the wrong dimension, a 3D
 #    soil run, a 2D 1.dat under NDIM 3: each refused with file, line and field, nothing written.
@@ -41,6 +42,19 @@ run_scene "$B" "$S/data/tank-3d/scene.txt" "$W/tank" || fail "3D tank"
 awk '$1 == "pressure_rms_error_largest_frame" && $2 > 0.02 {print "3D tank: a frame is more than 2 % off rho g H"; exit 1}
      $1 == "max_velocity_over_sqrt_gH" && $2 > 0.02 {print "3D tank: spurious speeds above 2 % of sqrt(gH)"; exit 1}' "$W/tank.txt" ||
   fail "3D tank"
+
+# Force gauges in 3D: data/tank-gauges extruded 0.05 m at 1 cm, the right wall against
+# rho g H^2 / 2 and the bed against the weight, per metre of width, within the bounds of the
+# 2D test at 1 cm (test_wall_force: 8 % and 3 %; measured 4.1 % and 0.65 %).
+sed -e 's/^gravity 0 -9.8.*/gravity 0 0 -9.8/' -e 's/^spacing .*/spacing 0.01/' -e 's/^steps .*/steps 1000/' \
+  -e 's/^dt .*/dt 1e-3/' "$S/data/tank-gauges/scene.txt" > "$W/g3.scene"
+printf 'dimension 3\nwidth 0.05\nscheme weakly-compressible\n' >> "$W/g3.scene"
+run_scene "$B" "$W/g3.scene" "$W/gauges" || fail "3D gauges: $(tail -1 "$W/gauges/dlsph.log")"
+head -2 "$W/gauges/FORCE.DAT" | grep -q "fz\[N\]" || fail "FORCE.DAT of a 3D run has no fz column"
+"$B/validate" wall-force "$W/gauges" | tee "$W/gauges.txt"
+awk '$1=="side_wall_force" && $4 > 0.08 {print "3D side-wall force off by more than 8 %"; exit 1}
+     $1=="bed_force" && $4 > 0.03 {print "3D bed force off by more than 3 %"; exit 1}' "$W/gauges.txt" ||
+  fail "3D gauges"
 
 "$B/dlsph" -C "$W/tank" -q --steps 20 --output-every 10 --vtk
 test -s "$W/tank/MOVE.pvd" || fail "no MOVE.pvd"
