@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
+#include <map>
+#include <utility>
 
 #include "sph/kernels/kernels.h"
 #include "sph/neighbors/cell_search.h"
@@ -15,17 +16,15 @@ namespace sph::model {
 
 namespace {
 
-// The index of the column of x across gravity: one axis across `down` in 2D, two in 3D.
+// The column of x across gravity: its cell along one axis across `down` in 2D, two in 3D.
+using Column = std::pair<long, long>;
 struct Columns {
   Vec2 across2;
   Vec3 e1, e2;
   double dx;
-  long of(Vec2 x) const { return static_cast<long>(std::floor(dot(x, across2) / dx)); }
-  long of(Vec3 x) const {
-    const long a = static_cast<long>(std::floor(dot(x, e1) / dx));
-    const long b = static_cast<long>(std::floor(dot(x, e2) / dx));
-    return a * 4000003L + b;
-  }
+  long cell(double d) const { return static_cast<long>(std::floor(d / dx)); }
+  Column of(Vec2 x) const { return {cell(dot(x, across2)), 0}; }
+  Column of(Vec3 x) const { return {cell(dot(x, e1)), cell(dot(x, e2))}; }
 };
 
 Columns columns_across(Vec2 down, double dx) { return {{-down.y, down.x}, {}, {}, dx}; }
@@ -51,7 +50,7 @@ std::vector<double> depth_below_surface(const ParticleSetOf<D>& s, Vec<D> g, dou
   const Vec<D> down = g / gn;
   const Columns cols = columns_across(down, dx);
   // Height above the lowest point along -g, and the column index across gravity.
-  std::unordered_map<long, double> top;
+  std::map<Column, double> top;
   auto column = [&](int i) { return cols.of(s.x[i]); };
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;

@@ -16,21 +16,9 @@ namespace {
 // from the previous build), then cut to the pairs found.
 template <class V, class K>
 void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                  double s2, const char* skip, PairListOf<V>& out) {
+                  double s2, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
-  // With a skip mask, the candidates between two skipped particles (most of a 3D scene's,
-  // wall against wall) need no room.
-  std::size_t cap = static_cast<std::size_t>(cand.offset[n]);
-  if (skip) {
-    cap = 0;
-    for (int i = 0; i < n; ++i) {
-      if (!skip[i]) {
-        cap += static_cast<std::size_t>(cand.offset[i + 1] - cand.offset[i]);
-        continue;
-      }
-      for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) cap += !skip[cand.index[k]];
-    }
-  }
+  const std::size_t cap = static_cast<std::size_t>(cand.offset[n]);
   out.j.resize(cap);
   out.rij.resize(cap);
   out.r.resize(cap);
@@ -45,10 +33,8 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
   out.offset[0] = 0;
   for (int i = 0; i < n; ++i) {
     const V xi = x[i];
-    const bool skip_i = skip && skip[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      if (skip_i && skip[j]) continue;
       const V d = xi - x[j];
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
@@ -74,15 +60,14 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
 // Two parallel passes: count the pairs of each row, then fill the rows in place.
 template <class V, class K>
 void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                    double s2, const char* skip, PairListOf<V>& out) {
+                    double s2, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   out.offset[0] = 0;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int c = 0;
-    const bool skip_i = skip && skip[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k)
-      if (!(skip_i && skip[cand.index[k]]) && norm2(x[i] - x[cand.index[k]]) < s2) ++c;
+      if (norm2(x[i] - x[cand.index[k]]) < s2) ++c;
     out.offset[i + 1] = c;
   }
   for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
@@ -95,10 +80,8 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int p = out.offset[i];
-    const bool skip_i = skip && skip[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      if (skip_i && skip[j]) continue;
       const V d = x[i] - x[j];
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
@@ -116,28 +99,25 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
 }
 
 template <class V, class K>
-void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, const char* skip,
-           PairListOf<V>& out) {
+void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   const double support = kernel.support();
   const double s2 = support * support;
   out.offset.resize(n + 1);
-  if (run_serial(n)) build_serial(x, cand, kernel, s2, skip, out);
-  else build_parallel(x, cand, kernel, s2, skip, out);
+  if (run_serial(n)) build_serial(x, cand, kernel, s2, out);
+  else build_parallel(x, cand, kernel, s2, out);
   out.W0 = kernel.W(0.0);
 }
 }  // namespace
 
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
-                 const kernels::Kernel2& kernel, PairList& out, const std::vector<char>* skip) {
-  const char* s = skip && !skip->empty() ? skip->data() : nullptr;
-  std::visit([&](const auto& k) { build(x, candidates, k, s, out); }, kernel);
+                 const kernels::Kernel2& kernel, PairList& out) {
+  std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
 }
 
 void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
-                 const kernels::Kernel3& kernel, PairList3& out, const std::vector<char>* skip) {
-  const char* s = skip && !skip->empty() ? skip->data() : nullptr;
-  std::visit([&](const auto& k) { build(x, candidates, k, s, out); }, kernel);
+                 const kernels::Kernel3& kernel, PairList3& out) {
+  std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
 }
 
 }  // namespace sph::neighbors

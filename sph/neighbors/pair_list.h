@@ -27,13 +27,9 @@ using PairList = PairListOf<Vec2>;
 using PairList3 = PairListOf<Vec3>;
 
 // Keeps the candidates closer than the kernel support and evaluates the kernel on them.
-// `skip` (optional, one flag per particle): no pair between two flagged particles, e.g. two
-// wall particles in a scheme that never reads wall-wall pairs (most of a 3D scene's pairs).
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
-                 const kernels::Kernel2& kernel, PairList& out,
-                 const std::vector<char>* skip = nullptr);
+                 const kernels::Kernel2& kernel, PairList& out);
 void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
-                 const kernels::Kernel3& kernel, PairList3& out,
-                 const std::vector<char>* skip = nullptr);
+                 const kernels::Kernel3& kernel, PairList3& out);
 
 }  // namespace sph::neighbors

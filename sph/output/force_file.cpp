@@ -20,22 +20,24 @@ ForceFile::ForceFile(const std::string& path, const std::vector<std::string>& ga
   for (std::size_t k = 0; k < gauges.size(); ++k) os << "# gauge " << k + 1 << " " << gauges[k] << "\n";
 }
 
-void ForceFile::write(long step, double time, const std::vector<Vec2>& force) {
-  char buf[160];
+template <class V>
+void ForceFile::write_rows(long step, double time, const std::vector<V>& force) {
+  char buf[200];
   for (std::size_t k = 0; k < force.size(); ++k) {
-    const int len = std::snprintf(buf, sizeof buf, "%ld %.8g %zu %.8g %.8g\n", step, time, k + 1,
-                                  force[k].x, force[k].y);
+    int len = std::snprintf(buf, sizeof buf, "%ld %.8g %zu", step, time, k + 1);
+    for (int c = 0; c < V::kDim; ++c)
+      len += std::snprintf(buf + len, sizeof buf - len, " %.8g", force[k][c]);
+    buf[len++] = '\n';
     file_.stream().write(buf, len);
   }
 }
 
+void ForceFile::write(long step, double time, const std::vector<Vec2>& force) {
+  write_rows(step, time, force);
+}
+
 void ForceFile::write(long step, double time, const std::vector<Vec3>& force) {
-  char buf[200];
-  for (std::size_t k = 0; k < force.size(); ++k) {
-    const int len = std::snprintf(buf, sizeof buf, "%ld %.8g %zu %.8g %.8g %.8g\n", step, time, k + 1,
-                                  force[k].x, force[k].y, force[k].z);
-    file_.stream().write(buf, len);
-  }
+  write_rows(step, time, force);
 }
 
 void ForceFile::commit(const std::string& note) {

@@ -24,6 +24,8 @@ class ForceFile {
   void publish() { file_.publish(); }
 
  private:
+  template <class V>
+  void write_rows(long step, double time, const std::vector<V>& force);
   io::AtomicFile file_;
 };
 

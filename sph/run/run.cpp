@@ -244,20 +244,19 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
 
   long step = start.step;
   double time = start.time;
-  auto write_frame = [&] {
+  // One output of the present state: MOVE.MGF (and the ParaView frame), STEP.DAT.
+  auto write_output = [&] {
+    scheme->prepare_output(s);
     move.write_frame(s, step, time);
     if (vtk) {
       vtk->write_frame(s, step, time);
       vtk->commit();
     }
+    stepf.write(s, step, time);
   };
   // The frame of the start; an appended run has it only when its step is an output step (the
   // frames follow the absolute step count, so that a resumed run writes those of an unbroken one).
-  if (!opt.append || step % p.output_every == 0) {
-    scheme->prepare_output(s);
-    write_frame();
-    stepf.write(s, step, time);
-  }
+  if (!opt.append || step % p.output_every == 0) write_output();
 
   const auto t0 = clock::now();
   RunStatus status(opt.write_status ? join(opt.dir, "STATUS") : std::string());
@@ -380,9 +379,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
       if (output_step) {
         if constexpr (D == 2)
           if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
-        scheme->prepare_output(s);
-        write_frame();
-        stepf.write(s, step, time);
+        write_output();
         if (force && force_time > 0) {
           for (V& f : force_sum) f = f / force_time;
           force->write(step, time, force_sum);
@@ -393,18 +390,14 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         status.running(step, start.step + p.steps, time);
       }
       if (const int sig = pending_interrupt()) {
-        if (!output_step) {
-          scheme->prepare_output(s);
-          write_frame();
-          stepf.write(s, step, time);
-        }
+        if (!output_step) write_output();
         sum.interrupted_by = sig;
         std::ostringstream os;
-        os << "run stopped: interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " at step "
-           << step << " (t = " << time << " s); resume with --restart RESTART.DAT";
-        stop_note = os.str();
+        os << "interrupted by " << (sig == SIGINT ? "SIGINT" : "SIGTERM") << " at step " << step
+           << " (t = " << time << " s); resume with --restart RESTART.DAT";
+        stop_note = "run stopped: " + os.str();
         if (log) *log << opt.caller << ": " << stop_note << "\n";
-        status.stopped(stop_note.substr(std::string("run stopped: ").size()));
+        status.stopped(os.str());
         break;
       }
       if (log && (k % p.screen_every == 0 || k == p.steps)) {

@@ -51,10 +51,11 @@ std::vector<std::string> WeaklyCompressibleOf<D>::terms() const {
 template <int D>
 
 void WeaklyCompressibleOf<D>::build_pairs(const Particles& s) {
-  verlet_.update(s.x, &wall_);
   // No term of this scheme reads a pair of two wall particles (the wall state is extrapolated
-  // from the fluid, the fluid terms loop over fluid rows): they are left out of the list.
-  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_, &wall_);
+  // from the fluid, the fluid terms loop over fluid rows): the Verlet candidates leave them
+  // out, so the pair list built from them has none either.
+  verlet_.update(s.x, &wall_);
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
 }
 template <int D>
 
