@@ -1,5 +1,7 @@
 // discretize: scene file -> 1.dat (particles) and 2.dat (parameters), book 3.2.2 "Discretize".
 #include <boost/filesystem.hpp>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
 
 #include "sph/core/cli.h"
@@ -9,6 +11,7 @@
 #include "sph/io/particles_file.h"
 #include "sph/io/provenance.h"
 #include "sph/io/scene_file.h"
+#include "sph/io/terrain_file.h"
 
 namespace {
 
@@ -21,8 +24,33 @@ void report(const sph::io::Scene& scene, const sph::geometry::DiscretizationOf<D
             << (D == 3 ? "3D, " : "") << d.particles.size() << " particles, spacing "
             << d.params.spacing << " m, h " << d.params.smoothing_length << " m\n";
 
-  for (const auto& mc : d.material_counts)
+  for (const auto& mc : d.material_counts) {
     std::cerr << "  material " << mc.first << ": " << mc.second << " particles\n";
+    // A release zone: the area it was given against the area its particles stand for.
+    double area = 0.0;
+    bool release = false;
+    for (const sph::geometry::MaterialSpec& m : scene.materials)
+      if (m.id == mc.first && m.release) {
+        area += std::abs(sph::geometry::signed_area(m.contour));
+        release = true;
+      }
+    if (!release) continue;
+    const double dx = d.params.spacing, got = mc.second * dx * dx;
+    const double diff = 100.0 * (got - area) / area;
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "  release %d: %.6g m3 per metre width in the scene, %.6g m3 discretised "
+                  "(N dx^2), %+.2f %%\n", mc.first, area, got, diff);
+    std::cerr << line;
+    if (std::abs(diff) > 2.0)
+      std::cerr << "discretize: warning: release " << mc.first << " is discretised " << diff
+                << " % off its volume; a finer spacing follows it closer\n";
+  }
+  if (scene.has_terrain) {
+    sph::io::write_terrain_profile(out + "/TERRAIN.DAT", scene, prov);
+    std::cerr << "  terrain " << scene.terrain.name << ": " << scene.terrain.profile.size()
+              << " profile points from " << scene.terrain.source << "; TERRAIN.DAT\n";
+  }
   std::cerr << "  boundary: " << d.boundary_count << " particles\n";
   for (const sph::Track& t : d.params.tracks)
     std::cerr << "  track " << t.label << ": particle " << t.id << "\n";

@@ -55,6 +55,9 @@ std::vector<ParameterField> make_table() {
        FieldKind::Integer, kAll, false, INTEGER(checkpoint_every)},
       {"VTK", "vtk", "-", "1: also write ParaView frames MOVE.pvd + MOVE_NNNNN.vtu (VTK XML), 0: none",
        FieldKind::Integer, kAll, false, INTEGER(vtk)},
+      {"KESTOP", "stop_at_rest", "-", "end the run once the kinetic energy of the material has "
+       "fallen below this fraction of its peak (the deposit is at rest), 0 = run every step",
+       FieldKind::Real, kAll, false, REAL(stop_at_rest)},
       {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing, EP modes) stops the run",
        FieldKind::Integer, kEP, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
@@ -170,6 +173,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.checkpoint_minutes >= 0, "CKPTMIN", "must not be negative (0: no checkpoints by time)");
   need(p.checkpoint_every >= 0, "CKPTSTEPS", "must not be negative (0: no checkpoints by steps)");
   need(p.stop_on_warning == 0 || p.stop_on_warning == 1, "STOPWARN", "must be 0 or 1");
+  need(p.stop_at_rest >= 0 && p.stop_at_rest < 1, "KESTOP",
+       "the kinetic energy fraction must lie in [0, 1) (0 = off)");
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",
        "unknown kernel '" + p.kernel + "' (known: " + kernels::kernel_names() + ")");

@@ -41,6 +41,7 @@ struct Parameters {
   long checkpoint_every = 0;
   long vtk = 0;                     // 1: ParaView frames (MOVE.pvd, MOVE_NNNNN.vtu) beside MOVE.MGF
   long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
+  double stop_at_rest = 0.0;        // end once kinetic energy < this fraction of its peak (0: off)
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115

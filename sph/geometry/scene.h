@@ -8,6 +8,7 @@
 #include "sph/config/parameters.h"
 #include "sph/core/vec2.h"
 #include "sph/geometry/polygon.h"
+#include "sph/geometry/terrain.h"
 
 namespace sph::geometry {
 
@@ -33,6 +34,7 @@ struct MaterialSpec {
   // the first bending mode of a plate clamped at x = X0 (geometry/velocity_profile.h).
   std::string profile;
   double profile_args[4] = {0, 0, 0, 0};
+  bool release = false;         // a release zone of the terrain (its area is reported)
   int line = 0;
 };
 
@@ -58,6 +60,12 @@ struct Scene {
   std::vector<WallSpec> walls;
   std::vector<MaterialSpec> materials;
   std::vector<TrackSpec> tracks;
+  // A terrain section (2D): its profile, the release zones on it and the bed they leave; the
+  // bed is also in `walls` and each release zone in `materials`.
+  bool has_terrain = false;
+  TerrainSpec terrain;
+  std::vector<ReleaseSpec> releases;
+  std::vector<Vec2> bed;
 };
 
 // h / dx when a scene gives neither smoothing_length nor smoothing_ratio (docs/physics.md).

@@ -6,6 +6,11 @@
 #include <set>
 #include <sstream>
 
+#include <boost/filesystem.hpp>
+
+#include "sph/geometry/raster.h"
+#include "sph/geometry/terrain.h"
+#include "sph/io/raster_file.h"
 #include "sph/io/records.h"
 
 namespace sph::io {
@@ -20,6 +25,21 @@ int pnbf_from_word(const std::string& w) {
   return -1;
 }
 
+// A raster named in a scene is found beside the scene file unless its path is absolute.
+std::string beside(const std::string& scene_path, const std::string& name) {
+  boost::filesystem::path p(name);
+  if (p.is_absolute()) return name;
+  return (boost::filesystem::path(scene_path).parent_path() / p).string();
+}
+
+// The section line of a terrain read from a raster; its release rasters are sampled on it.
+struct Section {
+  bool given = false;
+  Vec2 from, to;
+  double every = 0.0;  // 0: the raster's cell size
+  double station = 0.0;  // x of the section's start in the scene
+};
+
 Scene parse(const RecordFile& file) {
   Scene sc;
   sc.path = file.path();
@@ -33,6 +53,9 @@ Scene parse(const RecordFile& file) {
   double slope_deg = 0.0;
   bool have_slope = false, have_gravity = false;
   int gravity_components = 0, gravity_line = 0;
+  Section section;
+  struct RasterRelease { int id; std::string name, path; int line; };
+  std::vector<RasterRelease> raster_releases;
 
   const auto& recs = file.records();
   for (std::size_t k = 0; k < recs.size(); ++k) {
@@ -158,6 +181,91 @@ Scene parse(const RecordFile& file) {
       if (std::abs(geometry::signed_area(m.contour)) <= 0)
         file.fail(r, "material", "contour encloses no area");
       sc.materials.push_back(m);
+    } else if (key == "terrain") {
+      // terrain NAME [layers N] [gauge G] [raster FILE section X0 Y0 X1 Y1 [every DS] [station S0]]
+      // followed, without a raster, by the profile's points 'x z' and 'end'.
+      if (sc.has_terrain) file.fail(r, "terrain", "given twice (a scene has one terrain)");
+      geometry::TerrainSpec& t = sc.terrain;
+      t.line = r.line;
+      t.name = file.word(r, 1, "terrain name");
+      std::string raster;
+      for (std::size_t q = 2; q < r.tokens.size(); ++q) {
+        const std::string& opt = r.tokens[q];
+        auto arg = [&](const char* what) -> std::size_t {
+          if (q + 1 >= r.tokens.size()) file.fail(r, opt, std::string("needs ") + what);
+          return ++q;
+        };
+        if (opt == "layers") {
+          const long n = file.integer(r, arg("a count"), "layers");
+          if (n < 1 || n > 20) file.fail(r, "layers", "must lie in 1..20");
+          t.layers = static_cast<int>(n);
+        } else if (opt == "gauge") {
+          t.gauge = file.word(r, arg("a name"), "gauge");
+        } else if (opt == "raster") {
+          raster = file.word(r, arg("a file"), "raster");
+        } else if (opt == "section") {
+          const double x0 = file.number(r, arg("X0 Y0 X1 Y1"), "section X0");
+          const double y0 = file.number(r, arg("X0 Y0 X1 Y1"), "section Y0");
+          const double x1 = file.number(r, arg("X0 Y0 X1 Y1"), "section X1");
+          const double y1 = file.number(r, arg("X0 Y0 X1 Y1"), "section Y1");
+          section.given = true;
+          section.from = {x0, y0};
+          section.to = {x1, y1};
+        } else if (opt == "station") {
+          section.station = file.number(r, arg("the x of the section's start [m]"), "station");
+        } else if (opt == "every") {
+          section.every = file.number(r, arg("a distance [m]"), "every");
+          if (!(section.every > 0)) file.fail(r, "every", "must be positive");
+        } else {
+          file.fail(r, opt, "unknown terrain option (layers, gauge, raster, section, station, every)");
+        }
+      }
+      if (raster.empty() != !section.given)
+        file.fail(r, "terrain", "a raster needs its section line and a section needs a raster: "
+                                "'raster FILE section X0 Y0 X1 Y1'");
+      if (raster.empty()) {
+        read_points("terrain " + t.name, t.profile);
+        t.source = file.path() + " line " + std::to_string(r.line);
+      } else {
+        const std::string path = beside(file.path(), raster);
+        const geometry::Raster dem = read_raster(path);
+        if (section.every <= 0) section.every = std::min(dem.cell_x, std::abs(dem.cell_y));
+        t.profile = geometry::section_profile(dem, section.from, section.to, section.every);
+        for (Vec2& q : t.profile) q.x += section.station;
+        std::ostringstream os;
+        os << path << " section " << section.from.x << " " << section.from.y << " " << section.to.x
+           << " " << section.to.y << " every " << section.every << " station " << section.station;
+        t.source = os.str();
+      }
+      geometry::check_profile(t.profile, file.path(), r.line, "terrain " + t.name);
+      sc.has_terrain = true;
+    } else if (key == "release") {
+      // release ID [NAME...] [raster FILE]: the sliding surface below the terrain, as points
+      // 'x z' and 'end', or as a raster sampled along the terrain's section line.
+      geometry::ReleaseSpec rel;
+      rel.line = r.line;
+      const long id = file.integer(r, 1, "release id");
+      if (id < 1) file.fail(r, "release id", "must be a positive integer (0 is the boundary)");
+      rel.id = static_cast<int>(id);
+      std::string raster;
+      for (std::size_t q = 2; q < r.tokens.size(); ++q) {
+        if (r.tokens[q] == "raster") {
+          if (q + 1 >= r.tokens.size()) file.fail(r, "raster", "needs a file");
+          raster = r.tokens[++q];
+        } else {
+          rel.name += (rel.name.empty() ? "" : " ") + r.tokens[q];
+        }
+      }
+      if (!sc.has_terrain) file.fail(r, "release", "needs a terrain given before it");
+      if (raster.empty()) {
+        read_points("release " + std::to_string(id), rel.surface);
+        sc.releases.push_back(rel);
+      } else {
+        if (!section.given)
+          file.fail(r, "raster", "a sliding surface raster needs a terrain read from a raster "
+                                 "(its section line)");
+        raster_releases.push_back({rel.id, rel.name, beside(file.path(), raster), r.line});
+      }
     } else if (key == "track") {
       // track LABEL x y  (the material particle nearest the point)  |  track LABEL id N
       TrackSpec t;
@@ -186,6 +294,16 @@ Scene parse(const RecordFile& file) {
       }
       if (key == "smoothing_length") have_h = true;
     }
+  }
+  for (const RasterRelease& rr : raster_releases) {
+    const geometry::Raster slip = read_raster(rr.path);
+    std::vector<Vec2> samples =
+        geometry::section_samples(slip, section.from, section.to, section.every);
+    for (Vec2& q : samples) q.x += section.station;
+    const double tol = 1e-3 * std::max(p.spacing, 1e-6);
+    for (const geometry::ReleaseSpec& rel : geometry::releases_below(
+             sc.terrain.profile, samples, tol, rr.id, rr.name, rr.line, file.path()))
+      sc.releases.push_back(rel);
   }
   const Where whole{file.path(), 0, ""};
   if (!have_mode) throw InputError({file.path(), 0, "mode"}, "missing (water, bingham, elastic, "
@@ -234,6 +352,32 @@ Scene parse(const RecordFile& file) {
     const double fallback =
         p.dimension == 3 ? geometry::kDefaultSmoothingRatio3 : geometry::kDefaultSmoothingRatio;
     p.smoothing_length = (sc.smoothing_ratio > 0 ? sc.smoothing_ratio : fallback) * p.spacing;
+  }
+  if (sc.has_terrain) {
+    if (p.dimension == 3)
+      throw InputError({file.path(), sc.terrain.line, "terrain"},
+                       "is a 2D section in this version (a 3D terrain is not built yet)");
+    const double snap = 0.5 * p.spacing;
+    sc.bed = geometry::bed_profile(sc.terrain, sc.releases, snap, file.path());
+    WallSpec w;
+    w.name = sc.terrain.name;
+    w.points = sc.bed;
+    w.layers = sc.terrain.layers;
+    w.side = -1;  // below the profile, which runs to increasing x
+    w.gauge = sc.terrain.gauge;
+    w.line = sc.terrain.line;
+    sc.walls.push_back(w);
+    for (const geometry::ReleaseSpec& rel : sc.releases) {
+      MaterialSpec m;
+      m.id = rel.id;
+      m.name = rel.name;
+      m.line = rel.line;
+      m.release = true;
+      m.contour = geometry::release_contour(sc.terrain, rel, snap, file.path());
+      sc.materials.push_back(m);
+    }
+  } else if (!sc.releases.empty()) {
+    throw InputError({file.path(), sc.releases.front().line, "release"}, "needs a terrain");
   }
   if (sc.materials.empty() && sc.walls.empty())
     throw InputError(whole, "the scene has neither boundaries nor materials");

@@ -89,6 +89,11 @@ void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
   std::snprintf(time_text, sizeof time_text, "%.12g", header.time);
   os << "# state: step " << header.step << " time " << time_text << " mode "
      << mode_family(mode) << "=" << mode_value(mode) << " particles " << s.size() << "\n";
+  if (header.kinetic_peak > 0) {
+    char peak[40];
+    std::snprintf(peak, sizeof peak, "%.17g", header.kinetic_peak);
+    os << "# run: kinetic_peak " << peak << "\n";
+  }
   auto cols = columns_for<D>(mode);
   os << "# columns:";
   for (const auto& c : cols) os << ' ' << c.name;
@@ -123,6 +128,12 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
         if (modestr != expect)
           file.fail(r, "mode", "state file is for " + modestr + " but 2.dat says " + expect);
         have_state = true;
+      } else if (word == "run:") {
+        std::string key;
+        double value = 0.0;
+        if (!(in >> key >> value) || key != "kinetic_peak" || !std::isfinite(value) || value < 0)
+          file.fail(r, "run", "expected '# run: kinetic_peak E' with E >= 0 [J]");
+        header.kinetic_peak = value;
       }
       continue;
     }

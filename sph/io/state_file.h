@@ -12,6 +12,9 @@ namespace sph::io {
 struct StateHeader {
   long step = 0;
   double time = 0.0;
+  // The peak kinetic energy of the material so far [J, per metre in 2D] (KESTOP, the at-rest
+  // stop): a resumed run stops where an unbroken one would. 0: not recorded.
+  double kinetic_peak = 0.0;
 };
 
 template <int D>

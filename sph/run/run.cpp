@@ -244,6 +244,9 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
 
   long step = start.step;
   double time = start.time;
+  // The at-rest stop (KESTOP): the peak of the material's kinetic energy so far.
+  double kinetic_peak = start.kinetic_peak;
+  bool at_rest = false;
   // One output of the present state: MOVE.MGF (and the ParaView frame), STEP.DAT.
   auto write_output = [&] {
     scheme->prepare_output(s);
@@ -281,7 +284,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     const std::string link_tmp = ck1 + ".link";
     std::remove(link_tmp.c_str());
     if (::link(ck.c_str(), link_tmp.c_str()) == 0) std::rename(link_tmp.c_str(), ck1.c_str());
-    io::write_state<D>(ck, s, p.mode, {step, time}, opt.provenance);
+    io::write_state<D>(ck, s, p.mode, {step, time, kinetic_peak}, opt.provenance);
     last_checkpoint = clock::now();
     last_checkpoint_step = step;
     ++sum.checkpoints;
@@ -352,9 +355,11 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
       ++sum.steps;
       particle_steps += double(n) * nsub;
       int leaving = 0;
+      double kinetic = 0.0;
       for (int i = 0; i < n; ++i) {
         if (s.is_boundary(i)) continue;
         sum.max_velocity = std::max(sum.max_velocity, norm(s.v[i]));
+        kinetic += 0.5 * s.m[i] * norm2(s.v[i]);
         if (box.contains(s.x[i])) continue;
         if (!p.outflow) {
           std::ostringstream os;
@@ -375,7 +380,17 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         if (s.material_count() == 0)
           throw NumericalError(step, time, -1, "every material particle has left the domain");
       }
-      const bool output_step = step % p.output_every == 0 || k == p.steps;
+      kinetic_peak = std::max(kinetic_peak, kinetic);
+      if (p.stop_at_rest > 0 && kinetic < p.stop_at_rest * kinetic_peak) {
+        at_rest = true;
+        std::ostringstream os;
+        os << "at rest at step " << step << " (t = " << time << " s): kinetic energy " << kinetic
+           << " J" << (D == 2 ? "/m" : "") << " below " << p.stop_at_rest << " of its peak "
+           << kinetic_peak << " J" << (D == 2 ? "/m" : "") << " (KESTOP)";
+        stop_note = "run ended: " + os.str();
+        if (log) *log << opt.caller << ": " << stop_note << "\n";
+      }
+      const bool output_step = step % p.output_every == 0 || k == p.steps || at_rest;
       if (output_step) {
         if constexpr (D == 2)
           if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
@@ -389,6 +404,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         checkpoint();
         status.running(step, start.step + p.steps, time);
       }
+      if (at_rest) break;
       if (const int sig = pending_interrupt()) {
         if (!output_step) write_output();
         sum.interrupted_by = sig;
@@ -435,7 +451,8 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   stepf.commit(stop_note);
   if (force) force->commit(stop_note);
   if (opt.write_restart)
-    io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time}, opt.provenance);
+    io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time, kinetic_peak},
+                       opt.provenance);
   if (!sum.interrupted_by) status.finished(step, time, sum.wall);
   if (log) {
     char line[512];

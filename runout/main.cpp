@@ -1,0 +1,108 @@
+// runout: what a hazard analyst reads off a landslide run (book ch. 5, 7) - the front and rear
+// of the moving mass against time, runout, Fahrboeschung angle, peak speeds, duration, and
+// along the section the largest flow depth, speed and impact pressure, the arrival time and the
+// deposit against the pre-failure ground. Tables, a summary on stdout, gnuplot pictures.
+#include <boost/filesystem.hpp>
+#include <iostream>
+
+#include "sph/analysis/runout.h"
+#include "sph/core/cli.h"
+#include "sph/core/error.h"
+#include "sph/io/atomic_file.h"
+#include "sph/io/column_table.h"
+#include "sph/io/parameters_file.h"
+#include "sph/io/provenance.h"
+#include "sph/plot/gnuplot.h"
+
+namespace fs = boost::filesystem;
+using namespace sph;
+
+namespace {
+
+std::string script(bool section, const std::string& title) {
+  std::string t = plot::gp_string(title);
+  std::string s =
+      "# runout pictures; rerun with: gnuplot runout.gp (in this folder)\n"
+      "set terminal pngcairo size 1024,640 noenhanced\nset grid\nset key top left\n"
+      "set output 'runout-travel.png'\nset title " + t + "\n"
+      "set xlabel 'time [s]'\nset ylabel 'horizontal travel [m]'\n"
+      "plot '../RUNOUT.DAT' using 1:4 with lines lw 2 title 'front', "
+      "'' using 1:8 with lines lw 2 title 'rear'\n"
+      "set output 'runout-speed.png'\nset ylabel 'speed [m/s]'\n"
+      "plot '../RUNOUT.DAT' using 1:5 with lines lw 2 title 'front', "
+      "'' using 1:9 with lines lw 2 title 'rear', '' using 1:10 with lines title 'mean', "
+      "'' using 1:11 with lines dt 2 title 'largest'\n";
+  if (section)
+    s += "set output 'section.png'\nset xlabel 'x [m]'\nset ylabel 'z [m]'\nset size ratio -1\n"
+         "plot '../SECTION.DAT' using 1:2 with lines lw 2 lc rgb 'black' title 'bed', "
+         "'' using 1:3 with lines lw 1 lc rgb 'gray40' dt 2 title 'pre-failure surface', "
+         "'' using 1:10 with lines lw 2 lc rgb 'red' title 'deposit surface'\n"
+         "set size noratio\n"
+         "set output 'hazard.png'\nset multiplot layout 3,1 title " + t + "\n"
+         "set xlabel ''\nset ylabel 'max depth [m]'\n"
+         "plot '../SECTION.DAT' using 1:5 with lines lw 2 notitle\n"
+         "set ylabel 'max speed [m/s]'\nplot '../SECTION.DAT' using 1:6 with lines lw 2 notitle\n"
+         "set xlabel 'x [m]'\nset ylabel 'max rho v^2 [kPa]'\n"
+         "plot '../SECTION.DAT' using 1:($7/1000) with lines lw 2 notitle\nunset multiplot\n";
+  return s;
+}
+
+int body(int argc, char** argv) {
+  cli::Parser cli(
+      "runout", "[-C DIR] [--move FILE] [--terrain FILE] [--bin DX] [--no-plots]",
+      "Reads MOVE.MGF (and TERRAIN.DAT, written by discretize for a terrain scene, and 2.dat\n"
+      "for the spacing and density) and writes RUNOUT.DAT (front and rear against time),\n"
+      "SECTION.DAT (flow depth, speed, impact pressure, arrival, deposit along the section),\n"
+      "RUNOUT.TXT (the summary, also on stdout) and plots/runout-*.png, section.png, hazard.png.\n"
+      "Maxima are over the frames of MOVE.MGF: set output_every for frames close enough.",
+      {{"-C", "", "DIR", "work in DIR (default: the current directory)"},
+       {"--move", "", "FILE", "the snapshots (default MOVE.MGF)"},
+       {"--terrain", "", "FILE", "the terrain profile (default TERRAIN.DAT when present)"},
+       {"--bin", "", "DX", "bin width along the section [m] (default: the spacing of 2.dat)"},
+       {"--no-plots", "", "", "tables and summary only"}},
+      0);
+  if (!cli.parse(argc, argv)) return 0;
+  cli.finish();
+  const std::string work = cli.get("-C", ".");
+  if (work != ".") fs::current_path(work);
+  double bin = 0.0, density = 1000.0;
+  std::string title = "runout";
+  if (fs::exists("2.dat")) {
+    const Parameters p = io::read_parameters("2.dat");
+    bin = p.spacing;
+    density = p.density;
+  }
+  if (cli.has("--bin")) bin = std::stod(cli.get("--bin"));
+  if (!(bin > 0)) throw UsageError("runout: no 2.dat here; give the bin width with --bin DX");
+  const io::ColumnTable move(cli.get("--move", "MOVE.MGF"));
+  const std::string tpath = cli.get("--terrain", "TERRAIN.DAT");
+  std::unique_ptr<io::ColumnTable> terrain;
+  if (cli.has("--terrain") || fs::exists(tpath)) terrain = std::make_unique<io::ColumnTable>(tpath);
+  const analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density);
+  const std::string prov = io::provenance("runout", argc, argv);
+  analysis::write_runout_table("RUNOUT.DAT", r, prov);
+  if (terrain) analysis::write_section_table("SECTION.DAT", r, prov);
+  const std::string summary = analysis::runout_summary(r);
+  {
+    io::AtomicFile f("RUNOUT.TXT");
+    f.stream() << "# " << prov << "\n" << summary;
+    f.commit();
+  }
+  std::cout << summary;
+  if (!cli.has("--no-plots")) {
+    fs::create_directories("plots");
+    {
+      io::AtomicFile f("plots/runout.gp");
+      f.stream() << script(terrain != nullptr, title);
+      f.commit();
+    }
+    plot::run_gnuplot("runout.gp", "plots");
+    std::cerr << "runout: plots/runout-travel.png, runout-speed.png"
+              << (terrain ? ", section.png, hazard.png" : "") << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return cli::guarded_main("runout", body, argc, argv); }

@@ -1,0 +1,58 @@
+#pragma once
+// What a hazard analyst reads off a landslide or flow-slide run (book ch. 5, 7; Figs. 7.15-7.16):
+// the front and rear of the moving mass against time, the runout and the Fahrboeschung angle,
+// and, along the section, the largest flow depth, speed and impact pressure, the arrival time
+// and the deposit. Measured on the frames of MOVE.MGF, so every maximum is over the frames
+// (docs/formats.md, "RUNOUT.DAT and SECTION.DAT").
+#include <string>
+#include <vector>
+
+#include "sph/io/column_table.h"
+
+namespace sph::analysis {
+
+struct RunoutFrame {
+  double time = 0.0;
+  double front_x = 0.0, front_z = 0.0, front_travel = 0.0, front_speed = 0.0;
+  double rear_x = 0.0, rear_z = 0.0, rear_travel = 0.0, rear_speed = 0.0;
+  double mean_speed = 0.0, max_speed = 0.0;
+  double com_x = 0.0, com_z = 0.0;  // centre of mass (particles of equal mass)
+};
+
+struct SectionBin {
+  double x = 0.0;                   // bin centre [m]
+  double bed = 0.0, surface0 = 0.0;  // from TERRAIN.DAT (NaN without one)
+  double depth0 = 0.0;              // flow depth in the first frame [m]
+  double max_depth = 0.0, max_speed = 0.0, max_pressure = 0.0;  // [m], [m/s], rho v^2 [Pa]
+  double arrival = -1.0;            // first frame time with material, -1: never reached
+  double final_depth = 0.0;         // in the last frame [m]
+};
+
+struct Runout {
+  int direction = 1;                // +1: the mass moves to increasing x
+  std::vector<RunoutFrame> frames;
+  std::vector<SectionBin> section;  // empty without TERRAIN.DAT
+  double runout = 0.0;              // horizontal travel of the front [m]
+  double crown_x = 0.0, crown_z = 0.0;  // highest point of the mass at the start
+  double drop = 0.0, reach = 0.0;   // H and L of the Fahrboeschung: crown to final front tip
+  double fahrboeschung_deg = 0.0;   // atan(H / L)
+  double com_drop = 0.0, com_travel = 0.0;  // centre of mass: vertical drop, horizontal travel
+  double peak_front_speed = 0.0, peak_front_time = 0.0;
+  double peak_rear_speed = 0.0, peak_rear_time = 0.0;
+  double peak_speed = 0.0, peak_speed_time = 0.0;  // of any particle
+  double duration = 0.0;            // first time after the peak with mean speed < 2 % of its peak
+  double deposit_max_depth = 0.0, deposit_mean_depth = 0.0;  // over bins holding deposit
+};
+
+// `move`: MOVE.MGF (2D: x y vx vy; 3D: the x-z section of x y z vx vy vz); `terrain`:
+// TERRAIN.DAT or nullptr; `bin` the station bin width (the particle spacing) [m]; `density` the
+// material density for rho v^2 when MOVE.MGF has no rho column.
+Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrain, double bin,
+                      double density);
+
+void write_runout_table(const std::string& path, const Runout& r, const std::string& provenance);
+void write_section_table(const std::string& path, const Runout& r, const std::string& provenance);
+// Key-value lines: runout, Fahrboeschung, peaks, duration, deposit.
+std::string runout_summary(const Runout& r);
+
+}  // namespace sph::analysis
