@@ -105,6 +105,19 @@ a=$(grep "material 1:" "$W/rel.log"); b=$(grep "material 1:" "$W/relr.log")
 grep "release 1:" "$W/relr.log"
 awk '/release 1:/ { v = $(NF-1); if (v < -2 || v > 2) exit 1 }' "$W/relr.log" || fail "release volume off by more than 2 %"
 
+# The same ground as an ESRI ASCII grid (.asc, no CRS): the same release.
+awk 'BEGIN { print "ncols 201\nnrows 4\nxllcorner -0.5\nyllcorner 0\ncellsize 1\nNODATA_value -9999"
+  n = split("0 40 40 20 60 20 100 0 200 0", p, " ")
+  for (r = 0; r < 4; r++) { line = ""
+    for (c = 0; c <= 200; c++) { for (k = 1; k < n - 1; k += 2) if (c >= p[k] && c <= p[k+2]) z = p[k+1] + (p[k+3] - p[k+1]) * (c - p[k]) / (p[k+2] - p[k])
+      line = line (c ? " " : "") z }
+    print line } }' > "$W/ground.asc"
+sed '/^terrain ground/,/^end/c\
+terrain ground layers 3 raster ground.asc section 0 2 200 2' "$W/rel.txt" > "$W/rel-asc.txt"
+"$B/discretize" "$W/rel-asc.txt" -o "$W/asc" 2>"$W/asc.log" || { cat "$W/asc.log"; fail "ESRI ASCII grid"; }
+[ "$(grep "material 1:" "$W/asc.log")" = "$a" ] || fail "the ESRI ASCII grid gives another release"
+echo "ESRI ASCII grid: the same release as the points"
+
 # --- bad input ------------------------------------------------------------------------------
 expect_error() {  # NAME PATTERN SCENE
   rm -rf "$W/bad"
