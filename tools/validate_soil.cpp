@@ -183,7 +183,10 @@ int slide(const std::string& dir, sph::cli::Parser& cli) {
   if (!(par.wall_friction > 0))
     throw sph::InputError({dir + "/2.dat", 0, "WALLPHI"}, "slide needs Coulomb walls (WALLPHI > 0)");
   const double tan_delta = std::tan(par.wall_friction * 3.14159265358979323846 / 180.0);
-  const double a_ref = sph::analysis::sliding_block_acceleration(par.gx, std::abs(par.gy), tan_delta);
+  // The plane is drawn level (x along it): the normal component of gravity is the vertical
+  // one, y in 2D and z in 3D.
+  const double g_normal = std::abs(par.dimension == 3 ? par.gz : par.gy);
+  const double a_ref = sph::analysis::sliding_block_acceleration(par.gx, g_normal, tan_delta);
   const auto frames = material_frames(sph::io::ColumnTable(dir + "/MOVE.MGF"));
   // The block's mean velocity along the plane per frame; least-squares slope from t0 on.
   double st = 0, su = 0, stt = 0, stu = 0, x_from = 0, x_end = 0;

@@ -36,16 +36,28 @@ std::unique_ptr<schemes::Scheme> build_scheme<2>(const Parameters& p) {
                        ") is not available in this build");
 }
 
-// 3D: the weakly compressible water scheme (check_parameters refuses the others in 3D).
+// 3D: water (projection or weakly compressible) and Bingham soil (check_parameters refuses
+// the elasto-plastic modes in 3D).
 template <>
 std::unique_ptr<schemes::Scheme3> build_scheme<3>(const Parameters& p) {
   kernels::Kernel3 kernel;
   if (!kernels::make_kernel(p.kernel, p.smoothing_length, kernel))
     throw InputError({"2.dat", 0, "KERNEL"}, "unknown kernel '" + p.kernel + "'");
-  if (p.weakly_compressible()) return std::make_unique<schemes::WeaklyCompressible3>(p, kernel);
+  switch (p.mode) {
+    case Mode::Water:
+      if (p.weakly_compressible()) return std::make_unique<schemes::WeaklyCompressible3>(p, kernel);
+      return std::make_unique<schemes::ProjectionISPH3>(
+          p, kernel, schemes::newtonian_viscosity<3>(p.viscosity), "Newtonian");
+    case Mode::Bingham:
+      return std::make_unique<schemes::ProjectionISPH3>(
+          p, kernel, physics::bingham_viscosity<3>(p),
+          "Bingham, Mohr-Coulomb yield, eta' capped at eta_max (4.6-4.10, Uzuoka 1998)");
+    default:
+      break;
+  }
   throw InputError({"2.dat", 0, "NDIM"},
-                   std::string("mode ") + mode_name(p.mode) + " with scheme " + p.scheme +
-                       " is 2D in this version; 3D runs need water with scheme weakly-compressible");
+                   std::string("mode ") + mode_name(p.mode) +
+                       " is 2D in this version; 3D runs water (either scheme) and Bingham soil");
 }
 
 }  // namespace sph::model

@@ -28,18 +28,20 @@ double bingham_equivalent_viscosity(const BinghamMaterial& m, double tau_y, doub
   return m.eta0 + tau_y / gamma_dot;
 }
 
-void shear_rate(const ParticleSet& s, const neighbors::PairList& pl,
+template <int D>
+void shear_rate(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl,
                 const std::vector<double>& rho, double dx, double beta_max,
                 std::vector<double>& gamma_dot, bool slip_walls) {
+  using V = Vec<D>;
   const int n = s.size();
   gamma_dot.assign(n, 0.0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;
-    double gxx = 0, gxy = 0, gyx = 0, gyy = 0;  // g_ab = d u_a / d x_b
+    double g[D][D] = {};  // g_ab = d u_a / d x_b
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
       const int j = pl.j[k];
-      Vec2 du;
+      V du;
       if (s.is_boundary(j)) {
         if (slip_walls) continue;
         du = (s.v[i] - s.v[j]) * (-noslip_factor(s, j, s.x[i], dx, beta_max));
@@ -47,25 +49,35 @@ void shear_rate(const ParticleSet& s, const neighbors::PairList& pl,
       else
         du = s.v[j] - s.v[i];
       const double w = s.m[j] / rho[j];
-      const Vec2 gw = pl.gradW[k];
-      gxx += w * du.x * gw.x;
-      gxy += w * du.x * gw.y;
-      gyx += w * du.y * gw.x;
-      gyy += w * du.y * gw.y;
+      const V gw = pl.gradW[k];
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) g[a][b] += w * du[a] * gw[b];
     }
-    const double dxy = 0.5 * (gxy + gyx);
-    const double dd = gxx - gyy;
-    gamma_dot[i] = std::sqrt(dd * dd + 4.0 * dxy * dxy);
+    if constexpr (D == 2) {
+      const double dxy = 0.5 * (g[0][1] + g[1][0]);
+      const double dd = g[0][0] - g[1][1];
+      gamma_dot[i] = std::sqrt(dd * dd + 4.0 * dxy * dxy);
+    } else {
+      const double tr = (g[0][0] + g[1][1] + g[2][2]) / 3.0;
+      double dd = 0.0;  // D':D'
+      for (int a = 0; a < D; ++a)
+        for (int b = 0; b < D; ++b) {
+          const double dab = 0.5 * (g[a][b] + g[b][a]) - (a == b ? tr : 0.0);
+          dd += dab * dab;
+        }
+      gamma_dot[i] = std::sqrt(2.0 * dd);
+    }
   }
 }
 
-ViscosityLaw bingham_viscosity(const Parameters& p) {
+template <int D>
+ViscosityLawOf<D> bingham_viscosity(const Parameters& p) {
   const BinghamMaterial mat = bingham_material(p);
   const double dx = p.spacing, beta_max = p.noslip_beta_max;
   const bool coulomb = p.wall_friction > 0;
   auto gamma = std::make_shared<std::vector<double>>();
   return [mat, dx, beta_max, gamma, coulomb](
-             const ParticleSet& s, const neighbors::PairList& pairs,
+             const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
              const std::vector<double>& rho, std::vector<double>& mu) {
     shear_rate(s, pairs, rho, dx, beta_max, *gamma, coulomb);
     const int n = s.size();
@@ -83,5 +95,12 @@ ViscosityLaw bingham_viscosity(const Parameters& p) {
     return mu_max;
   };
 }
+
+template void shear_rate<2>(const ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                            const std::vector<double>&, double, double, std::vector<double>&, bool);
+template void shear_rate<3>(const ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                            const std::vector<double>&, double, double, std::vector<double>&, bool);
+template ViscosityLawOf<2> bingham_viscosity<2>(const Parameters&);
+template ViscosityLawOf<3> bingham_viscosity<3>(const Parameters&);
 
 }  // namespace sph::physics

@@ -40,7 +40,9 @@ double bingham_equivalent_viscosity(const BinghamMaterial& m, double tau_y, doub
 // a wall neighbour j entering with the no-slip relative velocity of Morris et al. (1997),
 // u_j - u_i = -beta (u_i - v_wall) (eqs. 2.117-2.120), or left out with slip_walls (Coulomb
 // walls, wall_friction_coulomb.h). Boundary particles get 0.
-void shear_rate(const ParticleSet& s, const neighbors::PairList& pairs,
+// 3D: gamma_dot = sqrt(2 D':D') with the 3D deviator D' = D - tr(D) I / 3.
+template <int D>
+void shear_rate(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
                 const std::vector<double>& rho, double dx, double beta_max,
                 std::vector<double>& gamma_dot, bool slip_walls = false);
 
@@ -48,6 +50,7 @@ void shear_rate(const ParticleSet& s, const neighbors::PairList& pairs,
 // from gamma_dot and the pressure at the start of the step; mu = eta0 on boundary particles (a
 // wall does not yield; its viscosity only enters the Morris pair coefficient, where the
 // material's eta' dominates when it is stiff).
-ViscosityLaw bingham_viscosity(const Parameters& p);
+template <int D = 2>
+ViscosityLawOf<D> bingham_viscosity(const Parameters& p);
 
 }  // namespace sph::physics

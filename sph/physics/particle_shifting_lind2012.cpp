@@ -5,25 +5,26 @@
 
 namespace sph::physics {
 
-double shift_particles(ParticleSet& s, const neighbors::PairList& pl, const std::vector<double>& rho,
+template <int D>
+double shift_particles(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl, const std::vector<double>& rho,
                        const std::vector<char>& free_surface, double A, double h, double dx,
                        double dt) {
   const int n = s.size();
-  std::vector<Vec2> shift(n);
+  std::vector<Vec<D>> shift(n);
   double largest = 0.0;
 #pragma omp parallel for reduction(max : largest) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;
-    Vec2 gc;
+    Vec<D> gc;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
       const int j = pl.j[k];
       gc += pl.gradW[k] * (s.m[j] / rho[j]);
     }
-    Vec2 d = gc * (-A * h * norm(s.v[i]) * dt);
+    Vec<D> d = gc * (-A * h * norm(s.v[i]) * dt);
     if (free_surface[i]) {
       const double g = norm(gc);
       if (g > 0) {
-        const Vec2 nrm = gc / g;
+        const Vec<D> nrm = gc / g;
         d -= nrm * dot(d, nrm);
       }
     }
@@ -35,5 +36,12 @@ double shift_particles(ParticleSet& s, const neighbors::PairList& pl, const std:
   for (int i = 0; i < n; ++i) s.x[i] += shift[i];
   return largest;
 }
+
+template double shift_particles<2>(ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                                   const std::vector<double>&, const std::vector<char>&, double,
+                                   double, double, double);
+template double shift_particles<3>(ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                                   const std::vector<double>&, const std::vector<char>&, double,
+                                   double, double, double);
 
 }  // namespace sph::physics

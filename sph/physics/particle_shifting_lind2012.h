@@ -14,7 +14,8 @@
 namespace sph::physics {
 
 // Returns the largest shift [m].
-double shift_particles(ParticleSet& s, const neighbors::PairList& pairs,
+template <int D>
+double shift_particles(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
                        const std::vector<double>& rho, const std::vector<char>& free_surface,
                        double A, double h, double dx, double dt);
 

@@ -6,10 +6,11 @@
 
 namespace sph::physics {
 
-PoissonStats PressurePoisson::solve(const PoissonInput& in, double tolerance, int max_iterations,
+template <int D>
+PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double tolerance, int max_iterations,
                                     std::vector<double>& p) {
-  const ParticleSet& s = in.particles;
-  const neighbors::PairList& pl = in.pairs;
+  const ParticleSetOf<D>& s = in.particles;
+  const neighbors::PairListOf<Vec<D>>& pl = in.pairs;
   const std::vector<double>& rho = in.rho;
   const int n = s.size();
   const double eta2 = 0.01 * in.h * in.h;
@@ -143,9 +144,10 @@ PoissonStats PressurePoisson::solve(const PoissonInput& in, double tolerance, in
   return st;
 }
 
-void PressurePoisson::extend_to_dry_walls(const PoissonInput& in, std::vector<double>& p) const {
-  const ParticleSet& s = in.particles;
-  const neighbors::PairList& pl = in.pairs;
+template <int D>
+void PressurePoisson::extend_to_dry_walls(const PoissonInputOf<D>& in, std::vector<double>& p) const {
+  const ParticleSetOf<D>& s = in.particles;
+  const neighbors::PairListOf<Vec<D>>& pl = in.pairs;
   const int n = s.size();
   // A dry wall particle in the kernel reach of the material (the second row of a wall, weakly
   // tied to the material) takes the kernel average of its material and wet-wall neighbours'
@@ -169,5 +171,10 @@ void PressurePoisson::extend_to_dry_walls(const PoissonInput& in, std::vector<do
     p[i] = material && sw > 0 ? std::max(0.0, sp / sw) : 0.0;
   }
 }
+
+template PoissonStats PressurePoisson::solve<2>(const PoissonInputOf<2>&, double, int,
+                                               std::vector<double>&);
+template PoissonStats PressurePoisson::solve<3>(const PoissonInputOf<3>&, double, int,
+                                               std::vector<double>&);
 
 }  // namespace sph::physics

@@ -34,30 +34,34 @@ struct PoissonStats {
   bool converged = true;
 };
 
-struct PoissonInput {
-  const ParticleSet& particles;
-  const neighbors::PairList& pairs;
+template <int D>
+struct PoissonInputOf {
+  const ParticleSetOf<D>& particles;
+  const neighbors::PairListOf<Vec<D>>& pairs;
   const std::vector<double>& rho;          // rho* of material particles, rho0 for walls
   const std::vector<char>& free_surface;   // material particles with p = 0
   const std::vector<double>& divergence;   // div u* per particle, or empty
   double alpha;                            // weight of the density-invariant source
   double rho0;
-  Vec2 g;
+  Vec<D> g;
   double dt;
   double h;
 };
+using PoissonInput = PoissonInputOf<2>;
 
 class PressurePoisson {
  public:
   // Solves for p (warm-started from its current values).
-  PoissonStats solve(const PoissonInput& in, double tolerance, int max_iterations,
+  template <int D>
+  PoissonStats solve(const PoissonInputOf<D>& in, double tolerance, int max_iterations,
                      std::vector<double>& p);
   // Wall particles that took part in the last solve.
   const std::vector<char>& wet() const { return wet_; }
 
  private:
   // Pressure of the dry wall particles next to the material, after the solve.
-  void extend_to_dry_walls(const PoissonInput& in, std::vector<double>& p) const;
+  template <int D>
+  void extend_to_dry_walls(const PoissonInputOf<D>& in, std::vector<double>& p) const;
 
   // The ICCG solver of the book, kept with the matrix and vectors between solves so that
   // their storage is reused.

@@ -4,8 +4,9 @@
 
 namespace sph::physics {
 
-void velocity_divergence(const neighbors::PairList& pl, const std::vector<double>& m,
-                         const std::vector<double>& rho, const std::vector<Vec2>& u,
+template <int D>
+void velocity_divergence(const neighbors::PairListOf<Vec<D>>& pl, const std::vector<double>& m,
+                         const std::vector<double>& rho, const std::vector<Vec<D>>& u,
                          std::vector<double>& div) {
   const int n = pl.size();
   div.resize(n);
@@ -19,5 +20,12 @@ void velocity_divergence(const neighbors::PairList& pl, const std::vector<double
     div[i] = -s / rho[i];
   }
 }
+
+template void velocity_divergence<2>(const neighbors::PairListOf<Vec2>&, const std::vector<double>&,
+                                     const std::vector<double>&, const std::vector<Vec2>&,
+                                     std::vector<double>&);
+template void velocity_divergence<3>(const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
+                                     const std::vector<double>&, const std::vector<Vec3>&,
+                                     std::vector<double>&);
 
 }  // namespace sph::physics

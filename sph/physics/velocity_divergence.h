@@ -8,8 +8,9 @@
 
 namespace sph::physics {
 
-void velocity_divergence(const neighbors::PairList& pairs, const std::vector<double>& m,
-                         const std::vector<double>& rho, const std::vector<Vec2>& u,
+template <int D = 2>
+void velocity_divergence(const neighbors::PairListOf<Vec<D>>& pairs, const std::vector<double>& m,
+                         const std::vector<double>& rho, const std::vector<Vec<D>>& u,
                          std::vector<double>& div);
 
 }  // namespace sph::physics

@@ -15,11 +15,13 @@ namespace {
 constexpr int kDirectLimit = 200000;
 }  // namespace
 
-ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt,
+template <int D>
+ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, double dt,
                                              double tolerance, int max_iterations,
-                                             std::vector<Vec2>& u) {
-  const ParticleSet& s = in.particles;
-  const neighbors::PairList& pl = in.pairs;
+                                             std::vector<Vec<D>>& u) {
+  using V = Vec<D>;
+  const ParticleSetOf<D>& s = in.particles;
+  const neighbors::PairListOf<V>& pl = in.pairs;
   const int n = s.size();
   const double eta2 = 0.01 * in.h * in.h;
   std::vector<int> row(n, -1);
@@ -39,13 +41,17 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt
     start[i + 1] = start[i] + c;
   }
   std::vector<Eigen::Triplet<double>> trip(start[n]);
-  Eigen::VectorXd bx(nu), by(nu), x0(nu), y0(nu);
+  Eigen::VectorXd b[D], guess[D];
+  for (int a = 0; a < D; ++a) {
+    b[a].resize(nu);
+    guess[a].resize(nu);
+  }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     const int ri = row[i];
     if (ri < 0) continue;
     double diag = s.m[i];
-    Vec2 rhs = u[i] * s.m[i];
+    V rhs = u[i] * s.m[i];
     int t = start[i] + 1;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
       const int j = pl.j[k];
@@ -69,14 +75,14 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt
       rhs += in.drag->v_wall[i] * kd;
     }
     trip[start[i]] = Eigen::Triplet<double>(ri, ri, diag);
-    bx[ri] = rhs.x;
-    by[ri] = rhs.y;
-    x0[ri] = u[i].x;
-    y0[ri] = u[i].y;
+    for (int a = 0; a < D; ++a) {
+      b[a][ri] = rhs[a];
+      guess[a][ri] = u[i][a];
+    }
   }
   Eigen::SparseMatrix<double> A(nu, nu);
   A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::VectorXd sx, sy;
+  Eigen::VectorXd sol[D];
   bool solved = false;
   if (nu <= kDirectLimit) {
     // Sparse Cholesky (LDL^T, AMD ordering): its cost does not depend on the conditioning,
@@ -84,13 +90,17 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt
     // velocity components.
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
     if (ldlt.info() == Eigen::Success) {
-      sx = ldlt.solve(bx);
-      sy = ldlt.solve(by);
-      solved = ldlt.info() == Eigen::Success && sx.allFinite() && sy.allFinite();
+      solved = true;
+      for (int a = 0; a < D; ++a) {
+        sol[a] = ldlt.solve(b[a]);
+        solved = solved && ldlt.info() == Eigen::Success && sol[a].allFinite();
+      }
       if (solved) {
         st.iterations = 1;
-        st.residual = std::max((A * sx - bx).norm() / std::max(bx.norm(), 1e-300),
-                               (A * sy - by).norm() / std::max(by.norm(), 1e-300));
+        st.residual = 0.0;
+        for (int a = 0; a < D; ++a)
+          st.residual = std::max(st.residual,
+                                 (A * sol[a] - b[a]).norm() / std::max(b[a].norm(), 1e-300));
         st.converged = true;
         st.direct = true;
       }
@@ -116,12 +126,17 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt
       st.residual = std::max(st.residual, cg.error());
       st.converged = st.converged && cg.info() == Eigen::Success;
     };
-    solve(bx, x0, sx);
-    solve(by, y0, sy);
+    for (int a = 0; a < D; ++a) solve(b[a], guess[a], sol[a]);
   }
   for (int i = 0; i < n; ++i)
-    if (row[i] >= 0) u[i] = {sx[row[i]], sy[row[i]]};
+    if (row[i] >= 0)
+      for (int a = 0; a < D; ++a) u[i][a] = sol[a][row[i]];
   return st;
 }
+
+template ImplicitViscosityStats implicit_viscous_step<2>(const ViscosityInputOf<2>&, double,
+                                                         double, int, std::vector<Vec2>&);
+template ImplicitViscosityStats implicit_viscous_step<3>(const ViscosityInputOf<3>&, double,
+                                                         double, int, std::vector<Vec3>&);
 
 }  // namespace sph::physics

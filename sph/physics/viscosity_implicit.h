@@ -34,8 +34,9 @@ struct ImplicitViscosityStats {
 };
 
 // On entry u holds u^n + dt * (explicit accelerations) for material particles; on return u*.
-ImplicitViscosityStats implicit_viscous_step(const ViscosityInput& in, double dt,
+template <int D>
+ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, double dt,
                                              double tolerance, int max_iterations,
-                                             std::vector<Vec2>& u);
+                                             std::vector<Vec<D>>& u);
 
 }  // namespace sph::physics

@@ -11,8 +11,10 @@
 
 namespace sph::physics {
 
-using ViscosityLaw = std::function<double(const ParticleSet& s, const neighbors::PairList& pairs,
-                                          const std::vector<double>& rho,
-                                          std::vector<double>& mu)>;
+template <int D>
+using ViscosityLawOf =
+    std::function<double(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
+                         const std::vector<double>& rho, std::vector<double>& mu)>;
+using ViscosityLaw = ViscosityLawOf<2>;
 
 }  // namespace sph::physics

@@ -23,7 +23,7 @@ struct ViscosityInputOf {
   // Coulomb walls (wall_friction_coulomb.h): false drops the viscous wall pairs, and drag
   // (null: none) is the walls' implicit friction drag.
   bool viscous_walls = true;
-  const WallDrag* drag = nullptr;
+  const WallDragOf<D>* drag = nullptr;
 };
 
 // The no-slip factor beta of eq. 2.120 for material point x against boundary particle j.

@@ -4,18 +4,20 @@
 
 namespace sph::physics {
 
-void coulomb_wall_drag(const ParticleSet& s, const neighbors::PairList& pl,
+template <int D>
+void coulomb_wall_drag(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl,
                        const std::vector<double>& rho, const std::vector<double>& p,
-                       double tan_delta, WallDrag& drag) {
+                       double tan_delta, WallDragOf<D>& drag) {
+  using V = Vec<D>;
   const int n = s.size();
   drag.k.assign(n, 0.0);
-  drag.v_wall.assign(n, Vec2{});
+  drag.v_wall.assign(n, V{});
   drag.gauge.assign(n, 0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;
     const double pi = p[i] / (rho[i] * rho[i]);
-    Vec2 f_wall, normal, v_wall;
+    V f_wall, normal, v_wall;
     double wsum = 0.0, rmin = 1e300;
     int nearest = -1;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
@@ -42,11 +44,23 @@ void coulomb_wall_drag(const ParticleSet& s, const neighbors::PairList& pl,
   }
 }
 
-void add_wall_drag_gauge_force(const WallDrag& drag, const std::vector<Vec2>& u,
-                               std::vector<Vec2>& gauge_force) {
+template <int D>
+void add_wall_drag_gauge_force(const WallDragOf<D>& drag, const std::vector<Vec<D>>& u,
+                               std::vector<Vec<D>>& gauge_force) {
   for (std::size_t i = 0; i < drag.k.size(); ++i)
     if (drag.k[i] > 0 && drag.gauge[i] > 0)
       gauge_force[drag.gauge[i] - 1] += (u[i] - drag.v_wall[i]) * drag.k[i];
 }
+
+template void coulomb_wall_drag<2>(const ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                                   const std::vector<double>&, const std::vector<double>&, double,
+                                   WallDragOf<2>&);
+template void coulomb_wall_drag<3>(const ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                                   const std::vector<double>&, const std::vector<double>&, double,
+                                   WallDragOf<3>&);
+template void add_wall_drag_gauge_force<2>(const WallDragOf<2>&, const std::vector<Vec2>&,
+                                           std::vector<Vec2>&);
+template void add_wall_drag_gauge_force<3>(const WallDragOf<3>&, const std::vector<Vec3>&,
+                                           std::vector<Vec3>&);
 
 }  // namespace sph::physics

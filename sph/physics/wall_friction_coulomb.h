@@ -19,7 +19,7 @@
 // within the step.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
 
@@ -28,23 +28,27 @@ namespace sph::physics {
 // Speed below which a particle counts as sticking to the wall [m/s].
 constexpr double kWallStickSpeed = 1e-6;
 
-struct WallDrag {
+template <int D>
+struct WallDragOf {
   std::vector<double> k;       // drag coefficient [N s/m per metre of width]; 0: no contact
-  std::vector<Vec2> v_wall;    // velocity of the wall next to the particle [m/s]
+  std::vector<Vec<D>> v_wall;  // velocity of the wall next to the particle [m/s]
   std::vector<int> gauge;      // gauge of the nearest wall particle (0: none)
   // The implicit step applies impulse_factor x its dt of drag (2 when the drag of a whole
   // step is applied in one half of a split step).
   double impulse_factor = 1.0;
 };
+using WallDrag = WallDragOf<2>;
 
 // The drag of every material particle from the pairs and pressure p given and the velocities
 // s.v (the slip of the last step: a particle that stuck stays held).
-void coulomb_wall_drag(const ParticleSet& s, const neighbors::PairList& pairs,
+template <int D>
+void coulomb_wall_drag(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
                        const std::vector<double>& rho, const std::vector<double>& p,
-                       double tan_delta, WallDrag& drag);
+                       double tan_delta, WallDragOf<D>& drag);
 
 // Adds the drag force the material exerts on the walls at velocities u to gauge_force [N/m].
-void add_wall_drag_gauge_force(const WallDrag& drag, const std::vector<Vec2>& u,
-                               std::vector<Vec2>& gauge_force);
+template <int D>
+void add_wall_drag_gauge_force(const WallDragOf<D>& drag, const std::vector<Vec<D>>& u,
+                               std::vector<Vec<D>>& gauge_force);
 
 }  // namespace sph::physics

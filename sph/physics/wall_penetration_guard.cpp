@@ -6,7 +6,8 @@
 
 namespace sph::physics {
 
-int guard_wall_penetration(ParticleSet& s, const neighbors::PairList& pl, double dx,
+template <int D>
+int guard_wall_penetration(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl, double dx,
                            double min_gap) {
   const int n = s.size();
   int max_layer = 0;
@@ -29,7 +30,7 @@ int guard_wall_penetration(ParticleSet& s, const neighbors::PairList& pl, double
     if (w < 0) continue;
     const double d = wall_distance(s, w, s.x[i], dx);
     if (d >= min_gap || d <= deepest) continue;
-    const Vec2 nrm = s.normal[w];
+    const Vec<D> nrm = s.normal[w];
     s.x[i] += nrm * (min_gap - d);
     const double vn = dot(s.v[i] - s.v[w], nrm);
     if (vn < 0) s.v[i] -= nrm * vn;
@@ -37,5 +38,10 @@ int guard_wall_penetration(ParticleSet& s, const neighbors::PairList& pl, double
   }
   return corrected;
 }
+
+template int guard_wall_penetration<2>(ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                                       double, double);
+template int guard_wall_penetration<3>(ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                                       double, double);
 
 }  // namespace sph::physics

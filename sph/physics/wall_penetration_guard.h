@@ -12,7 +12,8 @@
 namespace sph::physics {
 
 // Returns the number of particles corrected.
-int guard_wall_penetration(ParticleSet& s, const neighbors::PairList& pairs, double dx,
+template <int D>
+int guard_wall_penetration(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs, double dx,
                            double min_gap);
 
 }  // namespace sph::physics

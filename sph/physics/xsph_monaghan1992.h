@@ -10,8 +10,9 @@
 
 namespace sph::physics {
 
-void xsph_velocity(const ParticleSet& s, const neighbors::PairList& pairs,
-                   const std::vector<double>& rho, const std::vector<Vec2>& v, double chi,
-                   std::vector<Vec2>& v_hat);
+template <int D>
+void xsph_velocity(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
+                   const std::vector<double>& rho, const std::vector<Vec<D>>& v, double chi,
+                   std::vector<Vec<D>>& v_hat);
 
 }  // namespace sph::physics

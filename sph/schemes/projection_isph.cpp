@@ -19,30 +19,33 @@
 
 namespace sph::schemes {
 
-ViscosityLaw newtonian_viscosity(double eta) {
-  return [eta](const ParticleSet& s, const neighbors::PairList&, const std::vector<double>&,
-               std::vector<double>& mu) {
+template <int D>
+ViscosityLawOf<D> newtonian_viscosity(double eta) {
+  return [eta](const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>&,
+               const std::vector<double>&, std::vector<double>& mu) {
     mu.assign(s.size(), eta);
     return eta;
   };
 }
 
-ProjectionISPH::ProjectionISPH(const Parameters& p, const kernels::Kernel2& kernel,
-                               ViscosityLaw law, std::string law_name)
+template <int D>
+ProjectionISPHOf<D>::ProjectionISPHOf(const Parameters& p, const kernels::Kernel<D>& kernel,
+                                      ViscosityLawOf<D> law, std::string law_name)
     : p_(p),
       kernel_(kernel),
       law_(std::move(law)),
       law_name_(std::move(law_name)),
       h_(p.smoothing_length),
       dx_(p.spacing),
-      g_(p.gravity()),
+      g_(p.gravity<D>()),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
   if (p.mode == Mode::Bingham && p.wall_friction > 0)
     tan_delta_ = std::tan(p.wall_friction * 3.14159265358979323846 / 180.0);
 }
 
-std::vector<std::string> ProjectionISPH::terms() const {
+template <int D>
+std::vector<std::string> ProjectionISPHOf<D>::terms() const {
   std::vector<std::string> t = {
       "density summation (2.51)",
       "free surface rho < " + std::to_string(p_.free_surface_beta).substr(0, 4) +
@@ -65,17 +68,20 @@ std::vector<std::string> ProjectionISPH::terms() const {
   return t;
 }
 
-void ProjectionISPH::prepare(ParticleSet& s) {
+template <int D>
+void ProjectionISPHOf<D>::prepare(Particles& s) {
   if (!s.has_pressure()) throw std::logic_error("projection scheme needs the pressure field");
   verlet_.invalidate();
 }
 
-double ProjectionISPH::explicit_viscous_limit() const {
+template <int D>
+double ProjectionISPHOf<D>::explicit_viscous_limit() const {
   const double nu = max_mu_ / p_.density;
   return nu > 0 ? 0.125 * h_ * h_ / nu : 1e300;
 }
 
-StepBound ProjectionISPH::stable_step(const ParticleSet& s) const {
+template <int D>
+StepBound ProjectionISPHOf<D>::stable_step(const Particles& s) const {
   double vmax = 0.0;
   for (int i = 0; i < s.size(); ++i)
     if (!s.is_boundary(i)) vmax = std::max(vmax, norm(s.v[i]));
@@ -89,14 +95,15 @@ StepBound ProjectionISPH::stable_step(const ParticleSet& s) const {
   return time_step_bound(in);
 }
 
-void ProjectionISPH::viscous_predictor(ParticleSet& s, double dt, StepReport& report) {
+template <int D>
+void ProjectionISPHOf<D>::viscous_predictor(Particles& s, double dt, StepReport& report) {
   const int n = s.size();
   max_mu_ = law_(s, pairs_, rho_eff_, mu_);
-  acc_.assign(n, Vec2{});
+  acc_.assign(n, V{});
   const bool coulomb = tan_delta_ > 0;
   // Coulomb walls: no viscous wall pairs; the wall acts by its pressure and by the friction
   // drag, which the second (implicit) viscous half-step applies after the pressure solve.
-  physics::ViscosityInput vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max, !coulomb};
+  physics::ViscosityInputOf<D> vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max, !coulomb};
   ustar_.resize(n);
   implicit_used_ = coulomb || dt > explicit_viscous_limit();
   if (!implicit_used_) {
@@ -114,20 +121,21 @@ void ProjectionISPH::viscous_predictor(ParticleSet& s, double dt, StepReport& re
     report.implicit_iterations = st.iterations;
     // The gauges feel the viscous force of the implicit velocities.
     if (!gauge_force_.empty()) {
-      std::vector<Vec2> saved = s.v;
+      std::vector<V> saved = s.v;
       s.v = ustar_;
-      std::vector<Vec2> tmp(n);
+      std::vector<V> tmp(n);
       physics::add_viscous_acceleration(vin, tmp, &gauge_force_);
       s.v = saved;
     }
   }
 }
 
-void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
-                             StepReport& report) {
+template <int D>
+void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double time,
+                                  StepReport& report) {
   const int n = s.size();
   const double rho0 = p_.density;
-  for (auto& f : gauge_force_) f = Vec2{};
+  for (auto& f : gauge_force_) f = V{};
 
   // Configuration n: density and viscous predictor.
   verlet_.update(s.x);
@@ -161,10 +169,10 @@ void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
 
   // Pressure Poisson equation: div u*/dt + alpha (rho0 - rho)/(rho0 dt^2).
   const int max_it = std::max(500, n);
-  if (p_.ppe_divergence) physics::velocity_divergence(pairs_, s.m, rho_eff_, ustar_, div_);
+  if (p_.ppe_divergence) physics::velocity_divergence<D>(pairs_, s.m, rho_eff_, ustar_, div_);
   else div_.clear();
-  physics::PoissonInput pin{s, pairs_, rho_eff_, s.free_surface, div_, p_.ppe_alpha,
-                           rho0, g_, dt, h_};
+  physics::PoissonInputOf<D> pin{s, pairs_, rho_eff_, s.free_surface, div_, p_.ppe_alpha,
+                                 rho0, g_, dt, h_};
   physics::PoissonStats ps = poisson_.solve(pin, p_.ppe_tolerance, max_it, s.p);
   report.solver_iterations = ps.iterations;
   report.solver_residual = ps.residual;
@@ -183,11 +191,11 @@ void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
   for (int i = 0; i < n; ++i) report.free_surface += s.free_surface[i];
 
   // Corrector.
-  std::vector<Vec2>& ap = acc_;
-  ap.assign(n, Vec2{});
+  std::vector<V>& ap = acc_;
+  ap.assign(n, V{});
   physics::pressure_acceleration(s, pairs_, rho_eff_, s.p, ap,
                                  gauge_force_.empty() ? nullptr : &gauge_force_);
-  std::vector<Vec2>& vnew = vnew_;
+  std::vector<V>& vnew = vnew_;
   vnew.resize(n);
   for (int i = 0; i < n; ++i) vnew[i] = s.is_boundary(i) ? s.v[i] : ustar_[i] + ap[i] * dt;
   if (implicit_used_) {
@@ -198,8 +206,8 @@ void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
       physics::coulomb_wall_drag(s, pairs_, rho_eff_, s.p, tan_delta_, drag_);
       drag_.impulse_factor = 2.0;  // the drag of the whole step, in this half
     }
-    physics::ViscosityInput vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max, !coulomb,
-                                coulomb ? &drag_ : nullptr};
+    physics::ViscosityInputOf<D> vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max,
+                                     !coulomb, coulomb ? &drag_ : nullptr};
     for (int i = 0; i < n; ++i)
       if (!s.is_boundary(i)) vnew[i] += g_ * (0.5 * dt);
     auto st = physics::implicit_viscous_step(vin, 0.5 * dt, 1e-8, 5000, vnew);
@@ -211,7 +219,7 @@ void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
   for (int i = 0; i < n; ++i)
     if (!s.is_boundary(i)) amax = std::max(amax, norm(vnew[i] - s.v[i]) / dt);
   max_acc_ = amax;
-  const std::vector<Vec2>* vmove = &vnew;
+  const std::vector<V>* vmove = &vnew;
   if (p_.xsph > 0) {
     physics::xsph_velocity(s, pairs_, rho_eff_, vnew, p_.xsph, vhat_);
     vmove = &vhat_;
@@ -229,5 +237,10 @@ void ProjectionISPH::advance(ParticleSet& s, double dt, long step, double time,
     physics::shift_particles(s, pairs_, rho_eff_, s.free_surface, p_.shifting, h_, dx_, dt);
   report.wall_corrections = physics::guard_wall_penetration(s, pairs_, dx_, 0.25 * dx_);
 }
+
+template class ProjectionISPHOf<2>;
+template class ProjectionISPHOf<3>;
+template ViscosityLawOf<2> newtonian_viscosity<2>(double);
+template ViscosityLawOf<3> newtonian_viscosity<3>(double);
 
 }  // namespace sph::schemes

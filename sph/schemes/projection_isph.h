@@ -32,44 +32,53 @@
 namespace sph::schemes {
 
 using physics::ViscosityLaw;
+using physics::ViscosityLawOf;
 
-class ProjectionISPH : public Scheme {
+template <int D>
+class ProjectionISPHOf : public SchemeOf<D> {
  public:
-  ProjectionISPH(const Parameters& p, const kernels::Kernel2& kernel, ViscosityLaw law,
-                 std::string law_name);
+  using V = Vec<D>;
+  using Particles = ParticleSetOf<D>;
+  ProjectionISPHOf(const Parameters& p, const kernels::Kernel<D>& kernel, ViscosityLawOf<D> law,
+                   std::string law_name);
   std::string name() const override { return "projection ISPH (book 2.3.4)"; }
   std::vector<std::string> terms() const override;
-  void prepare(ParticleSet& s) override;
-  StepBound stable_step(const ParticleSet& s) const override;
-  void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) override;
-  const std::vector<Vec2>& gauge_forces() const override { return gauge_force_; }
+  void prepare(Particles& s) override;
+  StepBound stable_step(const Particles& s) const override;
+  void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
+  const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
   // The viscous term is implicit when dt exceeds this (eq. 2.108's 0.125 h^2 / nu).
   double explicit_viscous_limit() const;
 
  private:
-  void viscous_predictor(ParticleSet& s, double dt, StepReport& report);
+  void viscous_predictor(Particles& s, double dt, StepReport& report);
 
   Parameters p_;
-  kernels::Kernel2 kernel_;
-  ViscosityLaw law_;
+  kernels::Kernel<D> kernel_;
+  ViscosityLawOf<D> law_;
   std::string law_name_;
   double h_, dx_;
-  Vec2 g_;
-  neighbors::VerletList verlet_;
-  neighbors::PairList pairs_;
+  V g_;
+  neighbors::VerletListOf<V> verlet_;
+  neighbors::PairListOf<V> pairs_;
   physics::PressurePoisson poisson_;
   std::vector<double> rho_n_, rho_star_, rho_eff_, mu_, div_;
-  std::vector<Vec2> acc_, ustar_, xn_, vhat_, vnew_;
-  std::vector<Vec2> gauge_force_;
+  std::vector<V> acc_, ustar_, xn_, vhat_, vnew_;
+  std::vector<V> gauge_force_;
   double max_mu_ = 0.0;
   double tan_delta_ = 0.0;           // Coulomb walls (NNB = 2, wall_friction > 0)
-  physics::WallDrag drag_;
+  physics::WallDragOf<D> drag_;
   double max_acc_ = 0.0;
   bool implicit_used_ = false;
 };
+using ProjectionISPH = ProjectionISPHOf<2>;
+using ProjectionISPH3 = ProjectionISPHOf<3>;
+extern template class ProjectionISPHOf<2>;
+extern template class ProjectionISPHOf<3>;
 
 // Constant dynamic viscosity eta of 2.dat for every particle (NNB = 1).
-ViscosityLaw newtonian_viscosity(double eta);
+template <int D = 2>
+ViscosityLawOf<D> newtonian_viscosity(double eta);
 
 }  // namespace sph::schemes

@@ -76,8 +76,9 @@ sed 's/^gravity 0 0 -9.8/gravity 0 -9.8/' "$S/data/tank-3d/scene.txt" > "$W/g2.t
 refuse g2 "gravity.*three components"
 sed 's/^gravity 0 -9.8/gravity 0 0 -9.8/' "$S/data/hydrostatic/scene.txt" > "$W/g3.txt"
 refuse g3 "gravity.*dimension 3"
-sed -e 's/^mode water/mode bingham/' -e '/^scheme/d' "$S/data/tank-3d/scene.txt" > "$W/soil3.txt"
-refuse soil3 "NDIM\|dimension"
+sed -e 's/^mode water/mode elastic\nyoung 1e6\npoisson 0.3/' -e '/^scheme/d' -e '/^viscosity/d' \
+  "$S/data/tank-3d/scene.txt" > "$W/solid3.txt"
+refuse solid3 "dimension.*elasto-plastic modes are 2D"
 # A 2D 1.dat under a 2.dat that says NDIM 3.
 mkdir -p "$W/mix"
 "$B/discretize" "$S/data/hydrostatic/scene.txt" -o "$W/mix" 2>/dev/null
