@@ -5,13 +5,16 @@
 #include <iostream>
 
 #include "sph/core/cli.h"
+#include "sph/core/error.h"
 #include "sph/geometry/discretize.h"
 #include "sph/geometry/extrude.h"
 #include "sph/io/parameters_file.h"
 #include "sph/io/particles_file.h"
 #include "sph/io/provenance.h"
 #include "sph/io/scene_file.h"
+#include "sph/io/raster_file.h"
 #include "sph/io/terrain_file.h"
+#include "sph/geometry/terrain3.h"
 
 namespace {
 
@@ -46,7 +49,7 @@ void report(const sph::io::Scene& scene, const sph::geometry::DiscretizationOf<D
       std::cerr << "discretize: warning: release " << mc.first << " is discretised " << diff
                 << " % off its volume; a finer spacing follows it closer\n";
   }
-  if (scene.has_terrain) {
+  if (scene.has_terrain && !scene.has_terrain3) {
     sph::io::write_terrain_profile(out + "/TERRAIN.DAT", scene, prov);
     std::cerr << "  terrain " << scene.terrain.name << ": " << scene.terrain.profile.size()
               << " profile points from " << scene.terrain.source << "; TERRAIN.DAT\n";
@@ -75,7 +78,48 @@ int body(int argc, char** argv) {
 
   const sph::io::Scene scene = sph::io::read_scene(cli.positional()[0]);
   const std::string prov = sph::io::provenance("discretize", argc, argv);
-  if (scene.params.dimension == 3)
+  if (scene.has_terrain3) {
+    sph::geometry::Terrain3Grid grid;
+    auto d = sph::geometry::discretize_terrain3(scene.terrain3, scene.params, scene.path, grid);
+    // Tracks by map point: the material particle nearest in plan (then the highest).
+    for (const sph::geometry::TrackSpec& t : scene.tracks) {
+      if (t.by_id) {
+        if (t.id > d.params.particle_count)
+          throw sph::InputError({scene.path, t.line, "track id"}, "no such particle");
+        d.params.tracks.push_back({t.id, t.label});
+        continue;
+      }
+      const double x = t.at.x - grid.origin_x, y = t.at.y - grid.origin_y;
+      int best = -1;
+      double bd = 1e300;
+      for (int i = 0; i < d.particles.size(); ++i) {
+        if (d.particles.pmat[i] == 0) continue;
+        const double e = std::hypot(d.particles.x[i].x - x, d.particles.x[i].y - y) -
+                         1e-9 * d.particles.x[i].z;
+        if (e < bd) { bd = e; best = i; }
+      }
+      d.params.tracks.push_back({d.particles.id[best], t.label});
+    }
+    report(scene, d, out, prov);
+    const double dx = d.params.spacing;
+    const double got = d.material_counts.front().second * dx * dx * dx;
+    const double input = grid.release_volume;
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "  release %d: %.6g m3 in the rasters, %.6g m3 discretised (N dx^3), %+.2f %%\n",
+                  scene.terrain3.release_id, input, got, input > 0 ? 100.0 * (got - input) / input : 0.0);
+    std::cerr << line;
+    if (input > 0 && std::abs(got - input) > 0.02 * input)
+      std::cerr << "discretize: warning: the release is discretised more than 2 % off its volume; a "
+                   "finer spacing follows it closer\n";
+    sph::io::write_raster(out + "/BED.tif", sph::geometry::grid_raster(grid, grid.bed, "BED.tif"));
+    sph::io::write_raster(out + "/SURFACE.tif",
+                          sph::geometry::grid_raster(grid, grid.surface, "SURFACE.tif"));
+    std::cerr << "  terrain " << scene.terrain3.name << ": " << grid.cols << " x " << grid.rows
+              << " columns of " << dx << " m from " << scene.terrain3.source << ", local origin at map ("
+              << std::to_string(grid.origin_x) << ", " << std::to_string(grid.origin_y)
+              << "); BED.tif, SURFACE.tif\n";
+  } else if (scene.params.dimension == 3)
     report(scene, sph::geometry::discretize3(scene), out, prov);
   else
     report(scene, sph::geometry::discretize(scene), out, prov);

@@ -12,6 +12,7 @@
 #include "sph/io/column_table.h"
 #include "sph/io/parameters_file.h"
 #include "sph/io/provenance.h"
+#include "sph/io/raster_file.h"
 #include "sph/plot/gnuplot.h"
 
 namespace fs = boost::filesystem;
@@ -47,6 +48,29 @@ std::string script(bool section, const std::string& title) {
   return s;
 }
 
+// Plan-view hazard maps of a 3D run: each quantity over a hillshade of the bed.
+std::string hazard_script(const std::string& title) {
+  std::string s =
+      "# hazard maps; rerun with: gnuplot hazard.gp (in this folder)\n"
+      "set terminal pngcairo size 1024,900 noenhanced\nset size ratio -1\n"
+      "set xlabel 'x [m]'\nset ylabel 'y [m]'\nset palette rgb 33,13,10\n"
+      "set datafile missing 'nan'\n";
+  const char* maps[][4] = {{"max-depth", "5", "largest flow depth [m]", "1"},
+                           {"max-speed", "6", "largest speed [m/s]", "1"},
+                           {"max-pressure", "7", "largest rho v^2 [kPa]", "1000"},
+                           {"arrival", "8", "arrival time [s]", "1"},
+                           {"deposit", "9", "deposit thickness [m]", "1"}};
+  for (const auto& m : maps) {
+    s += std::string("set output 'map-") + m[0] + ".png'\nset title " +
+         sph::plot::gp_string(title + ": " + m[2]) + "\nset cblabel " + sph::plot::gp_string(m[2]) + "\n";
+    // Hillshade in grey, then the quantity where it is above zero.
+    s += std::string("plot '../HAZARD.DAT' using 1:2:(255*$4):(255*$4):(255*$4) with rgbimage notitle, ") +
+         "'' using 1:2:(($" + m[1] + " > 0 && $" + m[1] + " == $" + m[1] + ") ? $" + m[1] + "/" + m[3] +
+         " : NaN) with image notitle\n";
+  }
+  return s;
+}
+
 int body(int argc, char** argv) {
   cli::Parser cli(
       "runout", "[-C DIR] [--move FILE] [--terrain FILE] [--bin DX] [--no-plots]",
@@ -54,6 +78,9 @@ int body(int argc, char** argv) {
       "for the spacing and density) and writes RUNOUT.DAT (front and rear against time),\n"
       "SECTION.DAT (flow depth, speed, impact pressure, arrival, deposit along the section),\n"
       "RUNOUT.TXT (the summary, also on stdout) and plots/runout-*.png, section.png, hazard.png.\n"
+      "A 3D run over a terrain (BED.tif from discretize) also gets the hazard maps MAX_DEPTH.tif,\n"
+      "MAX_SPEED.tif, MAX_PRESSURE.tif, ARRIVAL.tif, DEPOSIT.tif (GeoTIFF), HAZARD.DAT and\n"
+      "plots/map-*.png over a hillshade.\n"
       "Maxima are over the frames of MOVE.MGF: set output_every for frames close enough.",
       {{"-C", "", "DIR", "work in DIR (default: the current directory)"},
        {"--move", "", "FILE", "the snapshots (default MOVE.MGF)"},
@@ -80,6 +107,20 @@ int body(int argc, char** argv) {
   if (cli.has("--terrain") || fs::exists(tpath)) terrain = std::make_unique<io::ColumnTable>(tpath);
   const analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density);
   const std::string prov = io::provenance("runout", argc, argv);
+  // 3D over a terrain: hazard maps on the grid of BED.tif, as GeoTIFF (its CRS and georeference).
+  const bool maps = r.three && fs::exists("BED.tif");
+  if (maps) {
+    const geometry::Raster bed = io::read_raster("BED.tif");
+    const analysis::HazardMaps h = analysis::hazard_maps(move, bed, density);
+    io::write_raster("MAX_DEPTH.tif", h.max_depth);
+    io::write_raster("MAX_SPEED.tif", h.max_speed);
+    io::write_raster("MAX_PRESSURE.tif", h.max_pressure);
+    io::write_raster("ARRIVAL.tif", h.arrival);
+    io::write_raster("DEPOSIT.tif", h.deposit);
+    analysis::write_hazard_table("HAZARD.DAT", h, prov);
+    std::cerr << "runout: MAX_DEPTH.tif, MAX_SPEED.tif, MAX_PRESSURE.tif, ARRIVAL.tif, DEPOSIT.tif, "
+                 "HAZARD.DAT\n";
+  }
   analysis::write_runout_table("RUNOUT.DAT", r, prov);
   if (terrain) analysis::write_section_table("SECTION.DAT", r, prov);
   const std::string summary = analysis::runout_summary(r);
@@ -97,6 +138,14 @@ int body(int argc, char** argv) {
       f.commit();
     }
     plot::run_gnuplot("runout.gp", "plots");
+    if (maps) {
+      io::AtomicFile f("plots/hazard.gp");
+      f.stream() << hazard_script(title);
+      f.commit();
+      plot::run_gnuplot("hazard.gp", "plots");
+      std::cerr << "runout: plots/map-max-depth.png, map-max-speed.png, map-max-pressure.png, "
+                   "map-arrival.png, map-deposit.png\n";
+    }
     std::cerr << "runout: plots/runout-travel.png, runout-speed.png"
               << (terrain ? ", section.png, hazard.png" : "") << "\n";
   }

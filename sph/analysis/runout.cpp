@@ -29,11 +29,13 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
   const int cx = move.require("x"), cz = move.require(three ? "z" : "y");
   const int cvx = move.require("vx"), cvz = move.require(three ? "vz" : "vy");
   const int cvy = three ? move.require("vy") : -1;
+  const int cy = three ? move.require("y") : -1;
   const int cmat = move.require("pmat"), crho = move.column("rho");
   const auto& blocks = move.blocks();
   if (blocks.empty()) throw InputError({move.path(), 0, "frame"}, "holds no frame");
   if (!(bin > 0)) throw InputError({move.path(), 0, "bin"}, "the bin width must be positive");
   Runout r;
+  r.three = three;
   auto speed = [&](const std::vector<double>& row) {
     const double vy = cvy >= 0 ? row[cvy] : 0.0;
     return std::sqrt(row[cvx] * row[cvx] + vy * vy + row[cvz] * row[cvz]);
@@ -41,13 +43,28 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
   auto material = [&](const std::vector<double>& row) { return row[cmat] > 0.5; };
 
   // Direction of motion: the mean horizontal displacement from the first to the last frame.
-  double mean0 = 0.0, mean1 = 0.0;
+  double mean0 = 0.0, mean1 = 0.0, ym0 = 0.0, ym1 = 0.0;
   long n0 = 0, n1 = 0;
-  for (const auto& row : blocks.front().rows) if (material(row)) { mean0 += row[cx]; ++n0; }
-  for (const auto& row : blocks.back().rows) if (material(row)) { mean1 += row[cx]; ++n1; }
+  for (const auto& row : blocks.front().rows)
+    if (material(row)) { mean0 += row[cx]; ym0 += cy >= 0 ? row[cy] : 0.0; ++n0; }
+  for (const auto& row : blocks.back().rows)
+    if (material(row)) { mean1 += row[cx]; ym1 += cy >= 0 ? row[cy] : 0.0; ++n1; }
   if (n0 == 0) throw InputError({move.path(), 0, "pmat"}, "the first frame holds no material particle");
   r.direction = (n1 == 0 || mean1 / n1 >= mean0 / n0) ? 1 : -1;
+  if (three && n1 > 0) {
+    const double ex = mean1 / n1 - mean0 / n0, ey = ym1 / n1 - ym0 / n0;
+    const double len = std::hypot(ex, ey);
+    if (len > 0) { r.dir_x = ex / len; r.dir_y = ey / len; }
+  } else if (three) {
+    r.dir_x = 1.0;
+    r.dir_y = 0.0;
+  }
   const double d = r.direction;
+  // Position along the direction of motion.
+  auto along = [&](const std::vector<double>& row) {
+    return three ? r.dir_x * row[cx] + r.dir_y * row[cy] : d * row[cx];
+  };
+  auto yof = [&](const std::vector<double>& row) { return cy >= 0 ? row[cy] : 0.0; };
 
   // Section bins over the terrain (TERRAIN.DAT) or over every position the material took.
   std::vector<double> tx, tbed, tsurf;
@@ -87,11 +104,12 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     std::fill(pmax.begin(), pmax.end(), 0.0);
     for (const auto& row : blk.rows) {
       if (!material(row)) continue;
-      const double v = speed(row), s = d * row[cx];
-      if (s > best) { best = s; fr.front_x = row[cx]; fr.front_z = row[cz]; fr.front_speed = v; }
-      if (s < worst) { worst = s; fr.rear_x = row[cx]; fr.rear_z = row[cz]; fr.rear_speed = v; }
+      const double v = speed(row), s = along(row);
+      if (s > best) { best = s; fr.front_x = row[cx]; fr.front_y = yof(row); fr.front_z = row[cz]; fr.front_speed = v; }
+      if (s < worst) { worst = s; fr.rear_x = row[cx]; fr.rear_y = yof(row); fr.rear_z = row[cz]; fr.rear_speed = v; }
       fr.max_speed = std::max(fr.max_speed, v);
       fr.com_x += row[cx];
+      fr.com_y += yof(row);
       fr.com_z += row[cz];
       sum_v += v;
       ++count;
@@ -108,15 +126,25 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     if (count == 0) continue;  // every particle has left (outflow)
     fr.mean_speed = sum_v / count;
     fr.com_x /= count;
+    fr.com_y /= count;
     fr.com_z /= count;
+    auto travel = [&](double xa, double ya, double xb, double yb) {
+      return three ? r.dir_x * (xb - xa) + r.dir_y * (yb - ya) : d * (xb - xa);
+    };
     if (!r.frames.empty()) {
-      fr.front_travel = d * (fr.front_x - r.frames.front().front_x);
-      fr.rear_travel = d * (fr.rear_x - r.frames.front().rear_x);
+      const RunoutFrame& f0 = r.frames.front();
+      fr.front_travel = travel(f0.front_x, f0.front_y, fr.front_x, fr.front_y);
+      fr.rear_travel = travel(f0.rear_x, f0.rear_y, fr.rear_x, fr.rear_y);
     } else {
       // The crown: the highest material point at the start.
       double zmax = -1e300;
       for (const auto& row : blk.rows)
-        if (material(row) && row[cz] > zmax) { zmax = row[cz]; r.crown_x = row[cx]; r.crown_z = row[cz]; }
+        if (material(row) && row[cz] > zmax) {
+          zmax = row[cz];
+          r.crown_x = row[cx];
+          r.crown_y = yof(row);
+          r.crown_z = row[cz];
+        }
     }
     if (fr.front_speed > r.peak_front_speed) { r.peak_front_speed = fr.front_speed; r.peak_front_time = fr.time; }
     if (fr.rear_speed > r.peak_rear_speed) { r.peak_rear_speed = fr.rear_speed; r.peak_rear_time = fr.time; }
@@ -139,10 +167,12 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
   const RunoutFrame& last = r.frames.back();
   r.runout = last.front_travel;
   r.drop = r.crown_z - last.front_z;
-  r.reach = d * (last.front_x - r.crown_x);
+  r.reach = three ? std::hypot(last.front_x - r.crown_x, last.front_y - r.crown_y)
+                  : d * (last.front_x - r.crown_x);
   r.fahrboeschung_deg = r.reach > 0 ? std::atan2(r.drop, r.reach) * 180.0 / M_PI : 90.0;
   r.com_drop = first.com_z - last.com_z;
-  r.com_travel = d * (last.com_x - first.com_x);
+  r.com_travel = three ? std::hypot(last.com_x - first.com_x, last.com_y - first.com_y)
+                       : d * (last.com_x - first.com_x);
   r.duration = last.time - first.time;
   for (const RunoutFrame& fr : r.frames)
     if (fr.time > peak_mean_time && fr.mean_speed < 0.02 * peak_mean) {
@@ -167,15 +197,21 @@ void write_runout_table(const std::string& path, const Runout& r, const std::str
   io::configure_stream(os);
   os << "# " << provenance << "\n";
   os << "# front and rear of the moving mass per frame of MOVE.MGF; travel is horizontal, along "
-        "the direction of motion (" << (r.direction > 0 ? "+x" : "-x") << ")\n";
+        "the direction of motion (";
+  if (r.three) os << "horizontal unit vector " << r.dir_x << " " << r.dir_y;
+  else os << (r.direction > 0 ? "+x" : "-x");
+  os << ")\n";
   os << "# columns: time[s] front_x[m] front_z[m] front_travel[m] front_speed[m/s] rear_x[m] "
         "rear_z[m] rear_travel[m] rear_speed[m/s] mean_speed[m/s] max_speed[m/s] com_x[m] "
-        "com_z[m]\n";
-  for (const RunoutFrame& fr : r.frames)
+        "com_z[m]" << (r.three ? " front_y[m] rear_y[m] com_y[m]" : "") << "\n";
+  for (const RunoutFrame& fr : r.frames) {
     os << fr.time << " " << fr.front_x << " " << fr.front_z << " " << fr.front_travel << " "
        << fr.front_speed << " " << fr.rear_x << " " << fr.rear_z << " " << fr.rear_travel << " "
        << fr.rear_speed << " " << fr.mean_speed << " " << fr.max_speed << " " << fr.com_x << " "
-       << fr.com_z << "\n";
+       << fr.com_z;
+    if (r.three) os << " " << fr.front_y << " " << fr.rear_y << " " << fr.com_y;
+    os << "\n";
+  }
   f.commit();
 }
 
@@ -195,10 +231,96 @@ void write_section_table(const std::string& path, const Runout& r, const std::st
   f.commit();
 }
 
+HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density) {
+  const int cx = move.require("x"), cy = move.require("y"), cz = move.require("z");
+  const int cvx = move.require("vx"), cvy = move.require("vy"), cvz = move.require("vz");
+  const int cmat = move.require("pmat"), crho = move.column("rho");
+  HazardMaps h;
+  h.bed = bed;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto blank = [&](double fill) {
+    geometry::Raster r = bed;
+    std::fill(r.z.begin(), r.z.end(), fill);
+    return r;
+  };
+  h.max_depth = blank(0.0);
+  h.max_speed = blank(0.0);
+  h.max_pressure = blank(0.0);
+  h.arrival = blank(nan);
+  h.deposit = blank(0.0);
+  const double dx = bed.cell_x;
+  const int cols = bed.cols, rows = bed.rows;
+  std::vector<double> top(bed.z.size()), vmax(bed.z.size()), pmax(bed.z.size());
+  for (const io::TableBlock& blk : move.blocks()) {
+    std::fill(top.begin(), top.end(), -1e300);
+    std::fill(vmax.begin(), vmax.end(), 0.0);
+    std::fill(pmax.begin(), pmax.end(), 0.0);
+    for (const auto& row : blk.rows) {
+      if (row[cmat] < 0.5) continue;
+      // Local coordinates: column i from the west edge, row j from the south edge; raster
+      // row 0 is the north edge.
+      const long i = static_cast<long>(std::floor(row[cx] / dx));
+      const long j = static_cast<long>(std::floor(row[cy] / dx));
+      if (i < 0 || j < 0 || i >= cols || j >= rows) continue;
+      const std::size_t c = static_cast<std::size_t>(rows - 1 - j) * cols + i;
+      const double v = std::sqrt(row[cvx] * row[cvx] + row[cvy] * row[cvy] + row[cvz] * row[cvz]);
+      top[c] = std::max(top[c], row[cz] + 0.5 * dx);
+      vmax[c] = std::max(vmax[c], v);
+      pmax[c] = std::max(pmax[c], (crho >= 0 ? row[crho] : density) * v * v);
+    }
+    for (std::size_t c = 0; c < top.size(); ++c) {
+      const double depth = top[c] > -1e299 && std::isfinite(bed.z[c]) ? std::max(0.0, top[c] - bed.z[c]) : 0.0;
+      if (depth > 0 && std::isnan(h.arrival.z[c])) h.arrival.z[c] = blk.time;
+      h.max_depth.z[c] = std::max(h.max_depth.z[c], depth);
+      h.max_speed.z[c] = std::max(h.max_speed.z[c], vmax[c]);
+      h.max_pressure.z[c] = std::max(h.max_pressure.z[c], pmax[c]);
+      h.deposit.z[c] = depth;
+    }
+  }
+  for (geometry::Raster* r : {&h.max_depth, &h.max_speed, &h.max_pressure, &h.deposit})
+    for (std::size_t c = 0; c < r->z.size(); ++c)
+      if (!std::isfinite(bed.z[c])) r->z[c] = nan;
+  return h;
+}
+
+void write_hazard_table(const std::string& path, const HazardMaps& h, const std::string& provenance) {
+  io::AtomicFile f(path);
+  std::ostream& os = f.stream();
+  io::configure_stream(os);
+  os << "# " << provenance << "\n";
+  os << "# hazard maps on the grid of BED.tif (map coordinates); arrival NaN: never reached\n";
+  os << "# columns: x[m] y[m] bed[m] shade[-] max_depth[m] max_speed[m/s] max_pressure[Pa] "
+        "arrival[s] deposit[m]\n";
+  const geometry::Raster& b = h.bed;
+  const double dx = b.cell_x, dy = std::abs(b.cell_y);
+  auto z = [&](int c, int r) {
+    c = std::max(0, std::min(b.cols - 1, c));
+    r = std::max(0, std::min(b.rows - 1, r));
+    const double v = b.value(c, r);
+    return std::isfinite(v) ? v : b.value(std::max(0, std::min(b.cols - 1, c)), r);
+  };
+  // Light from the north-west (azimuth 315 deg), 45 deg above the horizon.
+  const double lx = -std::sqrt(0.5) * std::sqrt(0.5), ly = std::sqrt(0.5) * std::sqrt(0.5), lz = std::sqrt(0.5);
+  for (int r = 0; r < b.rows; ++r) {
+    for (int c = 0; c < b.cols; ++c) {
+      const std::size_t k = static_cast<std::size_t>(r) * b.cols + c;
+      const double gx = (z(c + 1, r) - z(c - 1, r)) / (2 * dx);
+      const double gy = (z(c, r - 1) - z(c, r + 1)) / (2 * dy);  // rows run south
+      const double len = std::sqrt(1 + gx * gx + gy * gy);
+      const double shade = std::max(0.0, (-gx * lx - gy * ly + lz) / len);
+      os << b.centre_x(c) << " " << b.centre_y(r) << " " << b.z[k] << " " << shade << " "
+         << h.max_depth.z[k] << " " << h.max_speed.z[k] << " " << h.max_pressure.z[k] << " "
+         << h.arrival.z[k] << " " << h.deposit.z[k] << "\n";
+    }
+    os << "\n";
+  }
+  f.commit();
+}
+
 std::string runout_summary(const Runout& r) {
   char buf[2048];
   std::snprintf(buf, sizeof buf,
-                "direction %+d\n"
+                "direction %+d\ndirection_x %.4f\ndirection_y %.4f\n"
                 "runout_m %.6g\n"
                 "front_travel_m %.6g\nrear_travel_m %.6g\n"
                 "crown_x_m %.6g\ncrown_z_m %.6g\n"
@@ -209,7 +331,7 @@ std::string runout_summary(const Runout& r) {
                 "peak_speed_m_s %.4g\npeak_speed_time_s %.4g\n"
                 "duration_s %.4g\n"
                 "deposit_max_depth_m %.4g\ndeposit_mean_depth_m %.4g\n",
-                r.direction, r.runout, r.frames.back().front_travel, r.frames.back().rear_travel,
+                r.direction, r.three ? r.dir_x : double(r.direction), r.three ? r.dir_y : 0.0, r.runout, r.frames.back().front_travel, r.frames.back().rear_travel,
                 r.crown_x, r.crown_z, r.drop, r.reach, r.fahrboeschung_deg,
                 r.reach > 0 ? r.drop / r.reach : 0.0, r.com_drop, r.com_travel, r.peak_front_speed,
                 r.peak_front_time, r.peak_rear_speed, r.peak_rear_time, r.peak_speed,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sph/geometry/raster.h"
 #include "sph/io/column_table.h"
 
 namespace sph::analysis {
@@ -17,6 +18,7 @@ struct RunoutFrame {
   double rear_x = 0.0, rear_z = 0.0, rear_travel = 0.0, rear_speed = 0.0;
   double mean_speed = 0.0, max_speed = 0.0;
   double com_x = 0.0, com_z = 0.0;  // centre of mass (particles of equal mass)
+  double front_y = 0.0, rear_y = 0.0, com_y = 0.0;  // 3D
 };
 
 struct SectionBin {
@@ -29,11 +31,13 @@ struct SectionBin {
 };
 
 struct Runout {
-  int direction = 1;                // +1: the mass moves to increasing x
+  bool three = false;               // a 3D run: horizontal positions are (x, y)
+  int direction = 1;                // 2D: +1 when the mass moves to increasing x
+  double dir_x = 1.0, dir_y = 0.0;  // 3D: the horizontal direction of the mean displacement
   std::vector<RunoutFrame> frames;
   std::vector<SectionBin> section;  // empty without TERRAIN.DAT
   double runout = 0.0;              // horizontal travel of the front [m]
-  double crown_x = 0.0, crown_z = 0.0;  // highest point of the mass at the start
+  double crown_x = 0.0, crown_y = 0.0, crown_z = 0.0;  // highest point of the mass at the start
   double drop = 0.0, reach = 0.0;   // H and L of the Fahrboeschung: crown to final front tip
   double fahrboeschung_deg = 0.0;   // atan(H / L)
   double com_drop = 0.0, com_travel = 0.0;  // centre of mass: vertical drop, horizontal travel
@@ -49,6 +53,19 @@ struct Runout {
 // material density for rho v^2 when MOVE.MGF has no rho column.
 Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrain, double bin,
                       double density);
+
+// Hazard maps of a 3D run on the grid of BED.tif (written by discretize for a 3D terrain):
+// per cell the largest flow depth (vertical, bed to the highest particle plus half a spacing),
+// speed and rho v^2 over the frames, the first arrival time (NaN: never reached) and the depth
+// in the last frame (the deposit).
+struct HazardMaps {
+  geometry::Raster bed, max_depth, max_speed, max_pressure, arrival, deposit;
+};
+HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density);
+// HAZARD.DAT: x y [map m] bed shade max_depth max_speed max_pressure arrival deposit, one line
+// per cell (blank line between rows, for gnuplot's image plots); shade is a hillshade in [0, 1]
+// (light from the north-west, 45 deg up).
+void write_hazard_table(const std::string& path, const HazardMaps& h, const std::string& provenance);
 
 void write_runout_table(const std::string& path, const Runout& r, const std::string& provenance);
 void write_section_table(const std::string& path, const Runout& r, const std::string& provenance);

@@ -23,4 +23,11 @@ using Discretization3 = DiscretizationOf<3>;
 // InputError naming the scene line for overlapping or stray particles.
 Discretization discretize(const Scene& scene);
 
+// A 3D terrain (geometry/terrain3.h): the particles and the grid of columns (bed and ground
+// surface per column, the release volume of the rasters). Throws InputError naming the raster
+// or the scene line: no overlap of the region with the ground raster, a sliding surface above
+// the ground, no-data inside the release, no release.
+Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& params,
+                                    const std::string& scene_path, Terrain3Grid& grid);
+
 }  // namespace sph::geometry

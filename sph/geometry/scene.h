@@ -9,6 +9,7 @@
 #include "sph/core/vec2.h"
 #include "sph/geometry/polygon.h"
 #include "sph/geometry/terrain.h"
+#include "sph/geometry/terrain3.h"
 
 namespace sph::geometry {
 
@@ -66,6 +67,9 @@ struct Scene {
   TerrainSpec terrain;
   std::vector<ReleaseSpec> releases;
   std::vector<Vec2> bed;
+  // A 3D terrain (dimension 3): the ground and release rasters; discretize lays it out itself.
+  bool has_terrain3 = false;
+  Terrain3Spec terrain3;
 };
 
 // h / dx when a scene gives neither smoothing_length nor smoothing_ratio (docs/physics.md).

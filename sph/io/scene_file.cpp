@@ -54,7 +54,10 @@ Scene parse(const RecordFile& file) {
   bool have_slope = false, have_gravity = false;
   int gravity_components = 0, gravity_line = 0;
   Section section;
-  struct RasterRelease { int id; std::string name, path; int line; };
+  struct RasterRelease { int id; std::string name, path; int line; bool thickness; };
+  std::string terrain_raster;   // the ground raster (the profile is built once the dimension is known)
+  bool have_crop = false;
+  double crop[4] = {0, 0, 0, 0};
   std::vector<RasterRelease> raster_releases;
 
   const auto& recs = file.records();
@@ -213,31 +216,28 @@ Scene parse(const RecordFile& file) {
           section.to = {x1, y1};
         } else if (opt == "station") {
           section.station = file.number(r, arg("the x of the section's start [m]"), "station");
+        } else if (opt == "crop") {
+          for (int c = 0; c < 4; ++c) crop[c] = file.number(r, arg("X0 Y0 X1 Y1"), "crop");
+          if (!(crop[2] > crop[0]) || !(crop[3] > crop[1]))
+            file.fail(r, "crop", "expected X0 Y0 X1 Y1 with X1 > X0 and Y1 > Y0");
+          have_crop = true;
         } else if (opt == "every") {
           section.every = file.number(r, arg("a distance [m]"), "every");
           if (!(section.every > 0)) file.fail(r, "every", "must be positive");
         } else {
-          file.fail(r, opt, "unknown terrain option (layers, gauge, raster, section, station, every)");
+          file.fail(r, opt, "unknown terrain option (layers, gauge, raster, section, station, every, crop)");
         }
       }
-      if (raster.empty() != !section.given)
-        file.fail(r, "terrain", "a raster needs its section line and a section needs a raster: "
-                                "'raster FILE section X0 Y0 X1 Y1'");
+      if (raster.empty() && section.given)
+        file.fail(r, "section", "a section line needs a raster: 'raster FILE section X0 Y0 X1 Y1'");
+      if (raster.empty() && have_crop) file.fail(r, "crop", "a region of interest needs a raster");
       if (raster.empty()) {
         read_points("terrain " + t.name, t.profile);
         t.source = file.path() + " line " + std::to_string(r.line);
+        geometry::check_profile(t.profile, file.path(), r.line, "terrain " + t.name);
       } else {
-        const std::string path = beside(file.path(), raster);
-        const geometry::Raster dem = read_raster(path);
-        if (section.every <= 0) section.every = std::min(dem.cell_x, std::abs(dem.cell_y));
-        t.profile = geometry::section_profile(dem, section.from, section.to, section.every);
-        for (Vec2& q : t.profile) q.x += section.station;
-        std::ostringstream os;
-        os << path << " section " << section.from.x << " " << section.from.y << " " << section.to.x
-           << " " << section.to.y << " every " << section.every << " station " << section.station;
-        t.source = os.str();
+        terrain_raster = beside(file.path(), raster);
       }
-      geometry::check_profile(t.profile, file.path(), r.line, "terrain " + t.name);
       sc.has_terrain = true;
     } else if (key == "release") {
       // release ID [NAME...] [raster FILE]: the sliding surface below the terrain, as points
@@ -248,9 +248,12 @@ Scene parse(const RecordFile& file) {
       if (id < 1) file.fail(r, "release id", "must be a positive integer (0 is the boundary)");
       rel.id = static_cast<int>(id);
       std::string raster;
+      bool thickness = false;
       for (std::size_t q = 2; q < r.tokens.size(); ++q) {
-        if (r.tokens[q] == "raster") {
-          if (q + 1 >= r.tokens.size()) file.fail(r, "raster", "needs a file");
+        if (r.tokens[q] == "raster" || r.tokens[q] == "thickness") {
+          if (!raster.empty()) file.fail(r, r.tokens[q], "give one of 'raster FILE' and 'thickness FILE'");
+          thickness = r.tokens[q] == "thickness";
+          if (q + 1 >= r.tokens.size()) file.fail(r, r.tokens[q], "needs a file");
           raster = r.tokens[++q];
         } else {
           rel.name += (rel.name.empty() ? "" : " ") + r.tokens[q];
@@ -261,10 +264,9 @@ Scene parse(const RecordFile& file) {
         read_points("release " + std::to_string(id), rel.surface);
         sc.releases.push_back(rel);
       } else {
-        if (!section.given)
-          file.fail(r, "raster", "a sliding surface raster needs a terrain read from a raster "
-                                 "(its section line)");
-        raster_releases.push_back({rel.id, rel.name, beside(file.path(), raster), r.line});
+        if (terrain_raster.empty())
+          file.fail(r, raster, "a release raster needs a terrain read from a raster");
+        raster_releases.push_back({rel.id, rel.name, beside(file.path(), raster), r.line, thickness});
       }
     } else if (key == "track") {
       // track LABEL x y  (the material particle nearest the point)  |  track LABEL id N
@@ -295,16 +297,72 @@ Scene parse(const RecordFile& file) {
       if (key == "smoothing_length") have_h = true;
     }
   }
+  // The terrain from a raster: a section line through it (2D) or its area (3D).
+  if (!terrain_raster.empty()) {
+    geometry::TerrainSpec& t = sc.terrain;
+    const geometry::Raster dem = read_raster(terrain_raster);
+    if (p.dimension == 3) {
+      if (section.given)
+        throw InputError({file.path(), t.line, "section"},
+                         "a 3D terrain takes the raster's area ('crop X0 Y0 X1 Y1' to cut it), "
+                         "not a section line");
+      geometry::Terrain3Spec& t3 = sc.terrain3;
+      t3.name = t.name;
+      t3.layers = t.layers;
+      t3.line = t.line;
+      t3.ground = dem;
+      t3.has_crop = have_crop;
+      for (int c = 0; c < 4; ++c) t3.crop[c] = crop[c];
+      t3.source = terrain_raster;
+      sc.has_terrain3 = true;
+    } else {
+      if (!section.given)
+        throw InputError({file.path(), t.line, "section"},
+                         "a 2D terrain from a raster needs its section line: 'section X0 Y0 X1 Y1'");
+      if (section.every <= 0) section.every = std::min(dem.cell_x, std::abs(dem.cell_y));
+      t.profile = geometry::section_profile(dem, section.from, section.to, section.every);
+      for (Vec2& q : t.profile) q.x += section.station;
+      std::ostringstream os;
+      os << terrain_raster << " section " << section.from.x << " " << section.from.y << " "
+         << section.to.x << " " << section.to.y << " every " << section.every << " station "
+         << section.station;
+      t.source = os.str();
+      geometry::check_profile(t.profile, file.path(), t.line, "terrain " + t.name);
+    }
+  }
   for (const RasterRelease& rr : raster_releases) {
-    const geometry::Raster slip = read_raster(rr.path);
+    const geometry::Raster rast = read_raster(rr.path);
+    if (sc.has_terrain3) {
+      geometry::Terrain3Spec& t3 = sc.terrain3;
+      if (t3.release_line)
+        throw InputError({file.path(), rr.line, "release"},
+                         "a 3D terrain takes one release in this version (that of line " +
+                             std::to_string(t3.release_line) + ")");
+      (rr.thickness ? t3.thickness : t3.slip) = rast;
+      t3.release_id = rr.id;
+      t3.release_name = rr.name;
+      t3.release_line = rr.line;
+      continue;
+    }
     std::vector<Vec2> samples =
-        geometry::section_samples(slip, section.from, section.to, section.every);
-    for (Vec2& q : samples) q.x += section.station;
+        geometry::section_samples(rast, section.from, section.to, section.every);
+    for (Vec2& q : samples) {
+      q.x += section.station;
+      // A thickness raster: the sliding surface lies that far below the terrain.
+      if (rr.thickness) q.y = geometry::profile_elevation(sc.terrain.profile, q.x) - q.y;
+    }
     const double tol = 1e-3 * std::max(p.spacing, 1e-6);
     for (const geometry::ReleaseSpec& rel : geometry::releases_below(
              sc.terrain.profile, samples, tol, rr.id, rr.name, rr.line, file.path()))
       sc.releases.push_back(rel);
   }
+  if (sc.has_terrain3 && !sc.terrain3.release_line)
+    throw InputError({file.path(), sc.terrain3.line, "release"},
+                     "a 3D terrain needs its release: 'release ID NAME raster FILE' (sliding "
+                     "surface) or 'release ID NAME thickness FILE'");
+  if (sc.has_terrain && !sc.has_terrain3 && p.dimension == 3)
+    throw InputError({file.path(), sc.terrain.line, "terrain"},
+                     "a 3D terrain comes from an elevation raster: 'terrain NAME raster FILE'");
   const Where whole{file.path(), 0, ""};
   if (!have_mode) throw InputError({file.path(), 0, "mode"}, "missing (water, bingham, elastic, "
                                                             "drucker-prager, cam-clay)");
@@ -331,7 +389,7 @@ Scene parse(const RecordFile& file) {
     if (!given.count("kernel")) p.kernel = geometry::kDefaultKernel3;
     if (have_slope)
       throw InputError({file.path(), 0, "slope"}, "is a 2D key; in 3D give the gravity vector");
-    if (sc.width_line == 0)
+    if (sc.width_line == 0 && !sc.has_terrain3)
       throw InputError({file.path(), 0, "width"},
                        "missing: a 3D scene extrudes its x-z section across y from 0 to 'width W'");
   } else {
@@ -353,10 +411,11 @@ Scene parse(const RecordFile& file) {
         p.dimension == 3 ? geometry::kDefaultSmoothingRatio3 : geometry::kDefaultSmoothingRatio;
     p.smoothing_length = (sc.smoothing_ratio > 0 ? sc.smoothing_ratio : fallback) * p.spacing;
   }
-  if (sc.has_terrain) {
-    if (p.dimension == 3)
-      throw InputError({file.path(), sc.terrain.line, "terrain"},
-                       "is a 2D section in this version (a 3D terrain is not built yet)");
+  if (sc.has_terrain3) {
+    if (!sc.walls.empty() || !sc.materials.empty() || sc.width_line)
+      throw InputError({file.path(), sc.terrain3.line, "terrain"},
+                       "a 3D terrain scene takes no boundary, material or width");
+  } else if (sc.has_terrain) {
     const double snap = 0.5 * p.spacing;
     sc.bed = geometry::bed_profile(sc.terrain, sc.releases, snap, file.path());
     WallSpec w;
@@ -379,7 +438,7 @@ Scene parse(const RecordFile& file) {
   } else if (!sc.releases.empty()) {
     throw InputError({file.path(), sc.releases.front().line, "release"}, "needs a terrain");
   }
-  if (sc.materials.empty() && sc.walls.empty())
+  if (sc.materials.empty() && sc.walls.empty() && !sc.has_terrain3)
     throw InputError(whole, "the scene has neither boundaries nor materials");
   // The values are checked here, where they are first read, so that discretize never writes a
   // 2.dat that fc refuses: each problem names the scene line of its key.

@@ -1,0 +1,214 @@
+#include "sph/geometry/terrain3.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "sph/core/error.h"
+#include "sph/geometry/discretize.h"
+
+namespace sph::geometry {
+
+namespace {
+
+std::string map_point(double x, double y) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "map (" << x << ", " << y << ")";
+  return os.str();
+}
+
+// The release thickness at map (x, y): ground minus the sliding surface, or the thickness
+// raster; 0 where neither holds data (no release there), NaN where the ground has none.
+double release_depth(const Terrain3Spec& t, double x, double y, double zg) {
+  if (t.slip.cols > 0) {
+    const double zs = sample(t.slip, x, y);
+    return std::isfinite(zs) ? zg - zs : 0.0;
+  }
+  if (t.thickness.cols > 0) {
+    const double d = sample(t.thickness, x, y);
+    return std::isfinite(d) ? d : 0.0;
+  }
+  return 0.0;
+}
+
+}  // namespace
+
+Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& params,
+                                    const std::string& scene_path, Terrain3Grid& g) {
+  const double dx = params.spacing;
+  const Raster& dem = t.ground;
+  const Where at{scene_path, t.line, "terrain " + t.name};
+  // The region: the crop, within the ground raster's extent (its cells' outer edges), so that
+  // at a spacing equal to the cell size the columns stand on the cell centres.
+  const double hx0 = std::min(dem.x0, dem.x0 + dem.cols * dem.cell_x);
+  const double hx1 = std::max(dem.x0, dem.x0 + dem.cols * dem.cell_x);
+  const double hy0 = std::min(dem.y0, dem.y0 + dem.rows * dem.cell_y);
+  const double hy1 = std::max(dem.y0, dem.y0 + dem.rows * dem.cell_y);
+  double x0 = hx0, y0 = hy0, x1 = hx1, y1 = hy1;
+  if (t.has_crop) {
+    x0 = std::max(hx0, t.crop[0]);
+    y0 = std::max(hy0, t.crop[1]);
+    x1 = std::min(hx1, t.crop[2]);
+    y1 = std::min(hy1, t.crop[3]);
+  }
+  if (!(x1 - x0 >= dx) || !(y1 - y0 >= dx))
+    throw InputError(at, "the region of interest does not overlap the raster " + dem.path +
+                             " by one spacing (raster extent x " + std::to_string(hx0) +
+                             " .. " + std::to_string(hx1) + ", y " + std::to_string(hy0) + " .. " +
+                             std::to_string(hy1) + ")");
+  g.origin_x = x0;
+  g.origin_y = y0;
+  g.dx = dx;
+  g.cols = static_cast<int>(std::floor((x1 - x0) / dx + 1e-9));
+  g.rows = static_cast<int>(std::floor((y1 - y0) / dx + 1e-9));
+  g.crs_wkt = dem.crs_wkt;
+  const std::size_t cells = static_cast<std::size_t>(g.cols) * g.rows;
+  g.bed.assign(cells, std::numeric_limits<double>::quiet_NaN());
+  g.surface = g.bed;
+  const double tol = 1e-6 * (1.0 + dx);
+  std::vector<double> depth(cells, 0.0);
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      const double X = x0 + (i + 0.5) * dx, Y = y0 + (j + 0.5) * dx;
+      const double zg = sample(dem, X, Y);
+      if (!std::isfinite(zg)) continue;
+      double d = release_depth(t, X, Y, zg);
+      if (d < -tol)
+        throw InputError({t.slip.cols ? t.slip.path : t.thickness.path, 0, "release"},
+                         (t.slip.cols ? "the sliding surface lies above the terrain at "
+                                      : "the release thickness is negative at ") +
+                             map_point(X, Y));
+      d = std::max(0.0, d);
+      const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
+      g.surface[c] = zg;
+      g.bed[c] = zg - d;
+      depth[c] = d;
+    }
+  // No data inside the release: a column without ground next to one with release depth.
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
+      if (!(depth[c] > tol)) continue;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const int a = i + di, b = j + dj;
+          if (a < 0 || b < 0 || a >= g.cols || b >= g.rows) continue;
+          if (!std::isfinite(g.surface[static_cast<std::size_t>(b) * g.cols + a]))
+            throw InputError({dem.path, 0, "raster"},
+                             "no-data cell inside the release zone near " +
+                                 map_point(x0 + (a + 0.5) * dx, y0 + (b + 0.5) * dx));
+        }
+    }
+  // The input volume, on the rasters' own cells inside the region.
+  g.release_volume = 0.0;
+  const double cell_area = std::abs(dem.cell_x * dem.cell_y);
+  for (int r = 0; r < dem.rows; ++r)
+    for (int c = 0; c < dem.cols; ++c) {
+      const double X = dem.centre_x(c), Y = dem.centre_y(r);
+      if (X < x0 || X >= x0 + g.cols * dx || Y < y0 || Y >= y0 + g.rows * dx) continue;
+      const double zg = dem.value(c, r);
+      if (!std::isfinite(zg)) continue;
+      g.release_volume += std::max(0.0, release_depth(t, X, Y, zg)) * cell_area;
+    }
+
+  Discretization3 out;
+  ParticleSet3& s = out.particles;
+  struct Item { Vec3 x, normal; int layer; };
+  std::vector<Item> material, wall;
+  // The bed at column (i, j), NaN outside the grid or the ground raster.
+  auto bed_at = [&](int i, int j) {
+    if (i < 0 || j < 0 || i >= g.cols || j >= g.rows) return std::numeric_limits<double>::quiet_NaN();
+    return g.bed[static_cast<std::size_t>(j) * g.cols + i];
+  };
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i) {
+      const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
+      const double zb = g.bed[c], zs = g.surface[c];
+      if (!std::isfinite(zb)) continue;
+      // The bed's upward normal from central differences (one-sided at the edges and next to
+      // no data).
+      auto slope = [&](int di, int dj) {
+        const double a = bed_at(i - di, j - dj), b = bed_at(i + di, j + dj);
+        if (std::isfinite(a) && std::isfinite(b)) return (b - a) / (2.0 * dx);
+        if (std::isfinite(b)) return (b - zb) / dx;
+        if (std::isfinite(a)) return (zb - a) / dx;
+        return 0.0;
+      };
+      const double gxs = slope(1, 0), gys = slope(0, 1);
+      const double len = std::sqrt(1.0 + gxs * gxs + gys * gys);
+      const Vec3 nrm{-gxs / len, -gys / len, 1.0 / len};
+      const double cosa = 1.0 / len;
+      const double xl = (i + 0.5) * dx, yl = (j + 0.5) * dx;
+      // Material: lattice levels strictly between the bed and the ground surface.
+      if (zs - zb > tol) {
+        const long k0 = static_cast<long>(std::floor(zb / dx - 0.5)) + 1;
+        for (long k = k0; (k + 0.5) * dx < zs; ++k) {
+          const double z = (k + 0.5) * dx;
+          if (z > zb) material.push_back({{xl, yl, z}, {}, 0});
+        }
+      }
+      // Wall: levels at or below the bed within `layers` spacings along the normal.
+      const long top = static_cast<long>(std::floor((zb - tol) / dx - 0.5));
+      for (long k = top;; --k) {
+        const double z = (k + 0.5) * dx;
+        const double dn = (zb - z) * cosa;
+        if (dn >= t.layers * dx) break;
+        const int layer = std::max(0, std::min(t.layers - 1, static_cast<int>(std::floor(dn / dx))));
+        wall.push_back({{xl, yl, z}, nrm, layer});
+      }
+    }
+  if (material.empty())
+    throw InputError({scene_path, t.release_line ? t.release_line : t.line, "release"},
+                     "the release zone holds no lattice point at spacing " + std::to_string(dx) +
+                         " m (no release depth inside the region, or thinner than a spacing)");
+  const int n = static_cast<int>(material.size() + wall.size());
+  s.resize_geometry(n);
+  int k = 0;
+  for (const Item& m : material) {
+    s.id[k] = k + 1;
+    s.x[k] = m.x;
+    s.pmat[k] = t.release_id;
+    s.pnbf[k] = 0;
+    ++k;
+  }
+  for (const Item& w : wall) {
+    s.id[k] = k + 1;
+    s.x[k] = w.x;
+    s.normal[k] = w.normal;
+    s.pmat[k] = 0;
+    s.pnbf[k] = 3;
+    s.layer[k] = w.layer;
+    ++k;
+  }
+  out.boundary_count = static_cast<int>(wall.size());
+  out.material_counts.push_back({t.release_id, static_cast<int>(material.size())});
+  out.params = params;
+  out.params.particle_count = n;
+  out.params.tracks.clear();
+  out.params.gauges.clear();
+  return out;
+}
+
+Raster grid_raster(const Terrain3Grid& g, const std::vector<double>& values,
+                   const std::string& name) {
+  Raster r;
+  r.path = name;
+  r.cols = g.cols;
+  r.rows = g.rows;
+  r.cell_x = g.dx;
+  r.cell_y = -g.dx;
+  r.x0 = g.origin_x;
+  r.y0 = g.origin_y + g.rows * g.dx;
+  r.crs_wkt = g.crs_wkt;
+  r.z.resize(static_cast<std::size_t>(g.cols) * g.rows);
+  // Raster row 0 is the north edge, grid row 0 the south one.
+  for (int j = 0; j < g.rows; ++j)
+    for (int i = 0; i < g.cols; ++i)
+      r.z[static_cast<std::size_t>(g.rows - 1 - j) * g.cols + i] =
+          values[static_cast<std::size_t>(j) * g.cols + i];
+  return r;
+}
+
+}  // namespace sph::geometry

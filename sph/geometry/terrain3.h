@@ -1,0 +1,49 @@
+#pragma once
+// A 3D terrain from elevation rasters (book ch. 7: landslides over real topography). The
+// ground is a height field z(x, y); the failing mass lies between it and a sliding surface
+// below (a second elevation raster) or a release thickness (a raster of depths). Particles
+// sit on the lattice ((i + 1/2) dx, (j + 1/2) dx, (k + 1/2) dx) of a local frame whose origin is
+// the lower-left corner of the region of interest, so that map coordinates of 10^5-10^6 m
+// keep their precision: material where bed < z < ground inside the release, wall particles
+// below the bed down to `layers` spacings along the bed's normal (the vertical thickness grows
+// as 1 / cos(slope)), each with the bed's upward normal and the layer of its normal depth.
+#include <string>
+#include <vector>
+
+#include "sph/config/parameters.h"
+#include "sph/geometry/raster.h"
+
+namespace sph::geometry {
+
+struct Terrain3Spec {
+  std::string name = "terrain";
+  int layers = 3;
+  int line = 0;
+  Raster ground;              // the pre-failure surface
+  Raster slip;                // sliding surface (cols == 0: none)
+  Raster thickness;           // release thickness [m] (cols == 0: none)
+  bool has_crop = false;
+  double crop[4] = {0, 0, 0, 0};  // region of interest: x0 y0 x1 y1 in map coordinates
+  int release_id = 1;
+  std::string release_name;
+  int release_line = 0;
+  std::string source;         // for messages
+};
+
+struct Terrain3Grid {
+  // The lattice columns: cell (i, j) centred at map (origin_x + (i + 1/2) dx, origin_y +
+  // (j + 1/2) dx), row 0 at the south edge; NaN outside the ground raster.
+  double origin_x = 0.0, origin_y = 0.0, dx = 0.0;
+  int cols = 0, rows = 0;
+  std::vector<double> bed, surface;  // cols * rows, index j * cols + i
+  double release_volume = 0.0;       // from the rasters' own cells [m3]
+  std::string crs_wkt;
+};
+
+// discretize_terrain3 (geometry/discretize.h) lays the particles out.
+
+// The grid as a north-up raster (for GeoTIFF output): `values` in the grid's index order.
+Raster grid_raster(const Terrain3Grid& g, const std::vector<double>& values,
+                   const std::string& name);
+
+}  // namespace sph::geometry

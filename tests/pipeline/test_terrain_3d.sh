@@ -1,0 +1,82 @@
+#!/bin/sh
+# A 3D terrain read from GeoTIFFs (docs/validation-terrain.md): data/slope-runout-3d, a rigid
+# block on a 25 deg slope onto a flat with bed friction 12 deg.
+#  - the rasters are the ones terrain_raster writes from section.txt, byte for byte;
+#  - the release is discretised within 2 % of the rasters' volume (measured 0.00 %);
+#  - the block's centre of mass accelerates on the slope at g (sin 25 - cos 25 tan 12) within
+#    5 %, its reach lies within 10 % of the 2D run of the same section at the same spacing
+#    (measured +4.7 %) and below the lossless energy line H / tan 12; the run ends at rest;
+#  - the hazard maps: the deposit map holds the block's volume within 10 % (measured +6.7 %,
+#    the half spacing above the top particle of each column), the largest flow depth lies
+#    between the block's thickness (0.1 m) and the height of the block tilted at the toe
+#    (0.166 m) plus half a spacing (measured 0.151 m), and every cell the deposit covers has an
+#    arrival time.
+set -eu
+B=$1; S=$2
+D=$S/data/slope-runout-3d
+W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-terrain3.XXXXXX")
+trap 'rm -rf "$W"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+"$B/terrain_raster" "$D/section.txt" "$W/ground.tif" --cell 0.02 --width 0.2 2>/dev/null
+"$B/terrain_raster" "$D/section.txt" "$W/slip.tif" --cell 0.02 --width 0.2 --release 1 2>/dev/null
+cmp -s "$W/ground.tif" "$D/ground.tif" || fail "ground.tif differs from what terrain_raster writes"
+cmp -s "$W/slip.tif" "$D/slip.tif" || fail "slip.tif differs from what terrain_raster writes"
+
+"$B/discretize" "$D/scene.txt" -o "$W/r3" 2>"$W/d.log" || { cat "$W/d.log"; fail "discretize"; }
+grep "release 1:" "$W/d.log"
+awk '/release 1:/ { v = $(NF-1); exit !(v > -2 && v < 2) }' "$W/d.log" || fail "release volume"
+test -s "$W/r3/BED.tif" && test -s "$W/r3/SURFACE.tif" || fail "BED.tif, SURFACE.tif"
+"$B/fc" -C "$W/r3" 2>/dev/null
+"$B/dlsph" -C "$W/r3" 2>"$W/r3/log"
+grep -q "at rest at step" "$W/r3/log" || fail "the 3D run did not end at rest"
+"$B/runout" -C "$W/r3" --no-plots > "$W/r3/summary.txt" 2>/dev/null
+for f in MAX_DEPTH.tif MAX_SPEED.tif MAX_PRESSURE.tif ARRIVAL.tif DEPOSIT.tif HAZARD.DAT; do
+  test -s "$W/r3/$f" || fail "runout wrote no $f"
+done
+
+"$B/discretize" "$D/section.txt" -o "$W/r2" 2>/dev/null
+"$B/fc" -C "$W/r2" 2>/dev/null
+"$B/dlsph" -C "$W/r2" -q
+"$B/runout" -C "$W/r2" --no-plots > "$W/r2/summary.txt"
+
+L2=$(awk '$1 == "com_travel_m" { print $2 }' "$W/r2/summary.txt")
+awk -v L2="$L2" -v th=25 -v de=12 '
+  FNR == NR { if ($1 == "com_drop_m") H = $2; if ($1 == "com_travel_m") L = $2; next }
+  /^#/ { next }
+  { t = $1; x = $12
+    if ($2 < 1.0 && t > 0.05) { a1 += 1; b1 += t; c1 += t*t; d1 += t*t*t; e1 += t*t*t*t; f1 += x; g1 += x*t; h1 += x*t*t; n1++ } }
+  function quad(a, b, c, d, e, f, g, h,   det) {
+    det = a*(c*e - d*d) - b*(b*e - d*c) + c*(b*d - c*c)
+    return (a*(c*h - g*d) - b*(b*h - g*c) + f*(b*d - c*c)) / det }
+  END {
+    pi = atan2(0, -1); t = th*pi/180; m = sin(de*pi/180)/cos(de*pi/180)
+    slope = 2*quad(a1,b1,c1,d1,e1,f1,g1,h1)/cos(t); want = 9.81*(sin(t) - cos(t)*m)
+    e1 = (slope - want)/want; e2 = (L - L2)/L2; line = H/m
+    printf "3D: slope acceleration %.4g m/s2 (rigid-body %.4g, %+.1f %%, %d frames); reach %.4g m, 2D %.4g m (%+.1f %%); energy line %.4g m\n", slope, want, 100*e1, n1, L, L2, 100*e2, line
+    exit !(n1 >= 5 && e1 < 0.05 && e1 > -0.05 && e2 < 0.10 && e2 > -0.10 && L < line) }' \
+  "$W/r3/summary.txt" "$W/r3/RUNOUT.DAT" || fail "the 3D block against rigid-body mechanics and the 2D run"
+
+awk '/^#/ || NF < 9 { next }
+  { if ($5 > dmax) dmax = $5; if ($9 > 0) { vol += $9 * 0.02 * 0.02; if ($8 != $8 || $8 == "nan") noarr++ } }
+  END { printf "hazard maps: largest flow depth %.3g m, deposit volume %.4g m3 (block 0.004), cells without arrival %d\n", dmax, vol, noarr
+        exit !(dmax > 0.09 && dmax < 0.18 && vol > 0.0036 && vol < 0.0044 && noarr == 0) }' "$W/r3/HAZARD.DAT" \
+  || fail "hazard maps"
+
+# Bad input.
+expect_error() {  # NAME PATTERN SCENE
+  rm -rf "$W/bad"
+  if "$B/discretize" "$3" -o "$W/bad" 2>"$W/err"; then fail "$1: accepted"; fi
+  grep -q "$2" "$W/err" || { cat "$W/err"; fail "$1: message lacks '$2'"; }
+  test ! -e "$W/bad/1.dat" || fail "$1: 1.dat written"
+  echo "refused ($1): $(head -1 "$W/err")"
+}
+cp "$D/ground.tif" "$D/slip.tif" "$W/"
+sed 's/^terrain bed layers 3 raster ground.tif/terrain bed layers 3 raster ground.tif section 0 0.1 2 0.1/' "$D/scene.txt" > "$W/b1.txt"
+expect_error "section line in 3D" "3D terrain takes the raster's area" "$W/b1.txt"
+sed '/^release/d' "$D/scene.txt" > "$W/b2.txt"
+expect_error "no release" "needs its release" "$W/b2.txt"
+sed 's/^terrain bed layers 3 raster ground.tif/terrain bed layers 3 raster ground.tif crop 10 10 20 20/' "$D/scene.txt" > "$W/b3.txt"
+expect_error "region off the raster" "does not overlap the raster" "$W/b3.txt"
+sed 's/raster slip.tif/raster ground.tif/' "$D/scene.txt" > "$W/b4.txt"
+expect_error "sliding surface equal to the ground" "holds no lattice point" "$W/b4.txt"
+echo "terrain 3D: ok"
