@@ -5,6 +5,10 @@ run_scene() {
   _b=$1; _scene=$2; _dir=$3; shift 3
   mkdir -p "$_dir"
   cp "$_scene" "$_dir/scene.txt"
+  # Rasters a terrain scene names beside itself.
+  for _r in "$(dirname "$_scene")"/*.tif "$(dirname "$_scene")"/*.asc; do
+    [ -f "$_r" ] && cp "$_r" "$_dir/"
+  done
   for kv in "$@"; do set_key "$_dir/scene.txt" "${kv%%=*}" "${kv#*=}"; done
   "$_b/discretize" "$_dir/scene.txt" -o "$_dir" 2>"$_dir/discretize.log"
   "$_b/fc" -C "$_dir" 2>"$_dir/fc.log"

@@ -105,7 +105,7 @@ int body(int argc, char** argv) {
   const std::string tpath = cli.get("--terrain", "TERRAIN.DAT");
   std::unique_ptr<io::ColumnTable> terrain;
   if (cli.has("--terrain") || fs::exists(tpath)) terrain = std::make_unique<io::ColumnTable>(tpath);
-  const analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density);
+  analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density);
   const std::string prov = io::provenance("runout", argc, argv);
   // 3D over a terrain: hazard maps on the grid of BED.tif, as GeoTIFF (its CRS and georeference).
   const bool maps = r.three && fs::exists("BED.tif");
@@ -118,6 +118,15 @@ int body(int argc, char** argv) {
     io::write_raster("ARRIVAL.tif", h.arrival);
     io::write_raster("DEPOSIT.tif", h.deposit);
     analysis::write_hazard_table("HAZARD.DAT", h, prov);
+    // The deposit of the summary, from the map.
+    double sum = 0.0, top = 0.0;
+    long cells = 0;
+    for (double d : h.deposit.z)
+      if (d > 0) { sum += d; top = std::max(top, d); ++cells; }
+    r.deposit_max_depth = top;
+    r.deposit_mean_depth = cells ? sum / cells : 0.0;
+    r.deposit_area = cells * std::abs(bed.cell_x * bed.cell_y);
+    r.deposit_volume = sum * std::abs(bed.cell_x * bed.cell_y);
     std::cerr << "runout: MAX_DEPTH.tif, MAX_SPEED.tif, MAX_PRESSURE.tif, ARRIVAL.tif, DEPOSIT.tif, "
                  "HAZARD.DAT\n";
   }

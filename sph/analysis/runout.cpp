@@ -336,7 +336,13 @@ std::string runout_summary(const Runout& r) {
                 r.reach > 0 ? r.drop / r.reach : 0.0, r.com_drop, r.com_travel, r.peak_front_speed,
                 r.peak_front_time, r.peak_rear_speed, r.peak_rear_time, r.peak_speed,
                 r.peak_speed_time, r.duration, r.deposit_max_depth, r.deposit_mean_depth);
-  return buf;
+  std::string out = buf;
+  if (r.deposit_area >= 0) {
+    std::snprintf(buf, sizeof buf, "deposit_area_m2 %.6g\ndeposit_volume_m3 %.6g\n", r.deposit_area,
+                  r.deposit_volume);
+    out += buf;
+  }
+  return out;
 }
 
 }  // namespace sph::analysis

@@ -46,6 +46,7 @@ struct Runout {
   double peak_speed = 0.0, peak_speed_time = 0.0;  // of any particle
   double duration = 0.0;            // first time after the peak with mean speed < 2 % of its peak
   double deposit_max_depth = 0.0, deposit_mean_depth = 0.0;  // over bins holding deposit
+  double deposit_area = -1.0, deposit_volume = -1.0;  // 3D maps: [m2], [m3]; -1: not measured
 };
 
 // `move`: MOVE.MGF (2D: x y vx vy; 3D: the x-z section of x y z vx vy vz); `terrain`:

@@ -210,6 +210,21 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   Box<D> box;
   for (int i = 0; i < n; ++i) box.add(s.x[i]);
   box.grow(0.5 * box.largest_side() + 10.0 * p.smoothing_length);
+  // A 3D run with an open domain (OUTFLOW 1, e.g. a terrain): material that passes the plan
+  // extent of the walls has left the ground it could flow on, and leaves at once instead of
+  // falling past the edge.
+  if constexpr (D == 3) {
+    if (p.outflow) {
+      Box<D> walls;
+      for (int i = 0; i < n; ++i)
+        if (s.is_boundary(i)) walls.add(s.x[i]);
+      if (walls.lo[0] < walls.hi[0])
+        for (int c = 0; c < 2; ++c) {
+          box.lo[c] = walls.lo[c] - 0.5 * p.spacing;
+          box.hi[c] = walls.hi[c] + 0.5 * p.spacing;
+        }
+    }
+  }
 
   std::vector<int> track_index;
   for (const Track& t : p.tracks) {
@@ -468,8 +483,8 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     *log << line;
     if (p.outflow)
       *log << "outflow: " << sum.outflow_particles << " particles left the domain, "
-           << sum.outflow_mass << " kg/m of " << sum.outflow_mass + material_mass(s)
-           << " kg/m\n";
+           << sum.outflow_mass << (D == 2 ? " kg/m of " : " kg of ")
+           << sum.outflow_mass + material_mass(s) << (D == 2 ? " kg/m\n" : " kg\n");
   }
   return sum;
 }

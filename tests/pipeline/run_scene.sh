@@ -1,7 +1,8 @@
 #!/bin/sh
 # Runs one scene of data/ through discretize, fc and dlsph in a fresh folder and checks the
 # outputs exist and hold no NaN, and that FORCE.DAT is written exactly when the scene has
-# gauges. The diffs against stored outputs are the reference.* tests (reference.sh).
+# gauges. The diffs against stored outputs are the reference.* tests (reference.sh). A scene
+# with a test-steps file runs that many steps only.
 # usage: run_scene.sh BUILD_DIR SOURCE_DIR SCENE
 set -eu
 B=$1; S=$2; SCENE=$3
@@ -9,7 +10,11 @@ W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-$SCENE.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 "$B/discretize" "$S/data/$SCENE/scene.txt" -o "$W"
 "$B/fc" -C "$W"
-"$B/dlsph" -C "$W" -q
+# A scene too long for the test suite names the steps it runs there in test-steps (its full
+# run is in make bench).
+STEPS=""
+[ -f "$S/data/$SCENE/test-steps" ] && STEPS="--steps $(cat "$S/data/$SCENE/test-steps")"
+"$B/dlsph" -C "$W" -q $STEPS
 for f in 1.dat 2.dat FC.DAT STEP.DAT MOVE.MGF RESTART.DAT; do
   test -s "$W/$f" || { echo "missing output $f"; exit 1; }
 done
