@@ -8,8 +8,9 @@
 // side only, so the matrix is symmetric positive definite and conjugate gradients apply; one
 // factorisation serves both velocity components.
 //
-// The solver is a sparse Cholesky factorisation (Eigen SimplicialLDLT) up to 2e5 unknowns and
-// preconditioned conjugate gradients beyond (or if the factorisation fails). Why direct: the
+// The solver is a sparse Cholesky factorisation (Eigen SimplicialLDLT) up to 2e5 unknowns in 2D
+// and preconditioned conjugate gradients beyond, in 3D (where the factor fills too much), or if
+// the factorisation fails. Why direct: the
 // Bingham cap eta_max makes the system's condition number about 1 + dt eta_max / (rho h^2)
 // times the graph-Laplacian spread, 1e6..1e12 for the book's cases, and the equivalent viscosity
 // jumps by up to ten decades between neighbours at a yield surface. CG then needs hundreds to

@@ -2,8 +2,9 @@
 # Terrain sections (docs/validation-terrain.md):
 #  - a rigid block sliding from rest down a 25 deg slope onto a flat runout, bed friction
 #    12 deg: its centre of mass accelerates on the slope at g (sin 25 - cos 25 tan 12) within
-#    5 % (measured 0.8 %); on the flat it decelerates faster than g tan 12 (measured +17 %, a
-#    known defect, docs/validation-terrain.md: bound 25 %); its reach lies below the lossless
+#    5 % (measured 0.8 %); on the flat after the toe it decelerates faster than g tan 12
+#    (measured +17 %, from the impact at the toe, docs/validation-terrain.md: bound 25 %; the
+#    same block launched on the flat decelerates within 3 %, measured +0.7 %); its reach lies below the lossless
 #    energy line H / tan 12 (measured 21 % short: the issue's 10 % is not met) and within 15 %
 #    of the point mass that also loses the normal part of its speed at the toe (measured
 #    12 %); the run ends at rest (KESTOP);
@@ -54,6 +55,48 @@ awk -v th=25 -v de=12 '
     if (e3 > 0) { print "the block travels past the lossless energy line"; bad = 1 }
     if (e4 > 0.15 || e4 < -0.15) { print "reach off the point mass with the toe loss"; bad = 1 }
     exit bad }' "$R/summary.txt" "$R/RUNOUT.DAT" || fail "block on the slope"
+
+# The same block launched on a flat bed at 2 m/s: the Coulomb drag alone, g tan 12 within 3 %
+# (measured +0.7 %; the excess after the toe above comes from the impact there).
+cat > "$W/flat.txt" <<'SCENE'
+title block launched on a flat
+mode bingham
+density 2000
+viscosity 1.0
+cohesion 1e5
+friction_angle 0
+eta_max 1e8
+wall_friction 12
+gravity 0 -9.81
+spacing 0.01
+smoothing_length 0.012
+dt 1e-3
+steps 900
+output_every 20
+boundary plane layers 3
+  0 0.3
+  0 0
+  3 0
+  3 0.3
+end
+material 1 block velocity 2 0
+  0.05 0
+  0.25 0
+  0.25 0.1
+  0.05 0.1
+end
+SCENE
+"$B/discretize" "$W/flat.txt" -o "$W/flat" 2>/dev/null
+"$B/fc" -C "$W/flat" 2>/dev/null
+"$B/dlsph" -C "$W/flat" -q
+"$B/runout" -C "$W/flat" --no-plots > /dev/null
+awk '!/^#/ && $10 > 0.2 && $1 > 0.05 { n++; a += 1; b += $1; c += $1^2; d += $1^3; e += $1^4; f += $12; g += $12*$1; h += $12*$1^2 }
+  function quad(a, b, c, d, e, f, g, h,   det) { det = a*(c*e - d*d) - b*(b*e - d*c) + c*(b*d - c*c)
+    return (a*(c*h - g*d) - b*(b*h - g*c) + f*(b*d - c*c)) / det }
+  END { dec = -2*quad(a,b,c,d,e,f,g,h); want = 9.81*sin(12*atan2(0,-1)/180)/cos(12*atan2(0,-1)/180)
+        printf "block launched on the flat: deceleration %.4g m/s2 (g tan delta %.4g): %+.1f %%  [%d frames]\n", dec, want, 100*(dec-want)/want, n
+        exit !(n >= 10 && (dec-want)/want < 0.03 && (dec-want)/want > -0.03) }' "$W/flat/RUNOUT.DAT" \
+  || fail "Coulomb deceleration on the flat"
 
 # --- the same slope through a GeoTIFF ---------------------------------------------------------
 "$B/terrain_raster" "$S/data/slope-runout/scene.txt" "$W/slope.tif" --cell 0.01 --width 0.2 2>/dev/null
