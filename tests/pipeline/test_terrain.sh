@@ -162,29 +162,23 @@ terrain ground layers 3 raster ground.asc section 0 2 200 2' "$W/rel.txt" > "$W/
 echo "ESRI ASCII grid: the same release as the points"
 
 # --- bad input ------------------------------------------------------------------------------
-expect_error() {  # NAME PATTERN SCENE
-  rm -rf "$W/bad"
-  if "$B/discretize" "$3" -o "$W/bad" 2>"$W/err"; then fail "$1: accepted"; fi
-  grep -q "$2" "$W/err" || { cat "$W/err"; fail "$1: message lacks '$2'"; }
-  test ! -e "$W/bad/1.dat" || fail "$1: 1.dat written"
-  echo "refused ($1): $(head -1 "$W/err")"
-}
+. "$S/tests/pipeline/refusal.sh"
 echo "not a raster" > "$W/junk.tif"
 sed 's/raster ground.tif/raster junk.tif/' "$W/rel-raster.txt" > "$W/b1.txt"
-expect_error "unreadable raster" "junk.tif" "$W/b1.txt"
+expect_refusal "unreadable raster" "junk.tif" "$W/b1.txt"
 sed 's/raster ground.tif/raster missing.tif/' "$W/rel-raster.txt" > "$W/b2.txt"
-expect_error "missing raster" "missing.tif.*no such file" "$W/b2.txt"
+expect_refusal "missing raster" "missing.tif.*no such file" "$W/b2.txt"
 "$B/terrain_raster" "$W/rel.txt" "$W/degrees.tif" --cell 1 --width 4 --epsg 4326 2>/dev/null
 sed 's/raster ground.tif/raster degrees.tif/' "$W/rel-raster.txt" > "$W/b3.txt"
-expect_error "geographic raster" "degrees.tif.*geographic" "$W/b3.txt"
+expect_refusal "geographic raster" "degrees.tif.*geographic" "$W/b3.txt"
 sed 's/section 0 2 200 2/section 0 2 300 2/' "$W/rel-raster.txt" > "$W/b4.txt"
-expect_error "section off the raster" "off the raster" "$W/b4.txt"
+expect_refusal "section off the raster" "off the raster" "$W/b4.txt"
 sed 's/^  40 14$/  40 24/' "$W/rel.txt" > "$W/b5.txt"
-expect_error "sliding surface above the terrain" "above the terrain" "$W/b5.txt"
+expect_refusal "sliding surface above the terrain" "above the terrain" "$W/b5.txt"
 sed 's/^  20 30$/  20 25/' "$W/rel.txt" > "$W/b6.txt"
-expect_error "sliding surface not on the terrain" "start and end on the terrain" "$W/b6.txt"
+expect_refusal "sliding surface not on the terrain" "start and end on the terrain" "$W/b6.txt"
 sed 's/^  60 20$/  30 20/' "$W/rel.txt" > "$W/b7.txt"
-expect_error "stations not increasing" "stations must increase" "$W/b7.txt"
+expect_refusal "stations not increasing" "stations must increase" "$W/b7.txt"
 
 # --- a Bingham layer below and above its yield angle ----------------------------------------
 "$B/discretize" "$S/data/slope-rest/scene.txt" -o "$W/rest" 2>/dev/null

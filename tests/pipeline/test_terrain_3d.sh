@@ -63,20 +63,14 @@ awk '/^#/ || NF < 9 { next }
   || fail "hazard maps"
 
 # Bad input.
-expect_error() {  # NAME PATTERN SCENE
-  rm -rf "$W/bad"
-  if "$B/discretize" "$3" -o "$W/bad" 2>"$W/err"; then fail "$1: accepted"; fi
-  grep -q "$2" "$W/err" || { cat "$W/err"; fail "$1: message lacks '$2'"; }
-  test ! -e "$W/bad/1.dat" || fail "$1: 1.dat written"
-  echo "refused ($1): $(head -1 "$W/err")"
-}
+. "$S/tests/pipeline/refusal.sh"
 cp "$D/ground.tif" "$D/slip.tif" "$W/"
 sed 's/^terrain bed layers 3 raster ground.tif/terrain bed layers 3 raster ground.tif section 0 0.1 2 0.1/' "$D/scene.txt" > "$W/b1.txt"
-expect_error "section line in 3D" "3D terrain takes the raster's area" "$W/b1.txt"
+expect_refusal "section line in 3D" "3D terrain takes the raster's area" "$W/b1.txt"
 sed '/^release/d' "$D/scene.txt" > "$W/b2.txt"
-expect_error "no release" "needs its release" "$W/b2.txt"
+expect_refusal "no release" "needs its release" "$W/b2.txt"
 sed 's/^terrain bed layers 3 raster ground.tif/terrain bed layers 3 raster ground.tif crop 10 10 20 20/' "$D/scene.txt" > "$W/b3.txt"
-expect_error "region off the raster" "does not overlap the raster" "$W/b3.txt"
+expect_refusal "region off the raster" "does not overlap the raster" "$W/b3.txt"
 sed 's/raster slip.tif/raster ground.tif/' "$D/scene.txt" > "$W/b4.txt"
-expect_error "sliding surface equal to the ground" "holds no lattice point" "$W/b4.txt"
+expect_refusal "sliding surface equal to the ground" "holds no lattice point" "$W/b4.txt"
 echo "terrain 3D: ok"
