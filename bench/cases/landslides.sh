@@ -1,6 +1,6 @@
 #!/bin/sh
 # The book's flow slides and landslides at the book's resolution, run to rest (stop_at_rest):
-# Sarajevo and Bandung (2D, book 5.2-5.3) and Tangjiashan (3D, book 7.3), each on the
+# Sarajevo, Bandung and Payatas (2D, book 5.2-5.4) and Tangjiashan (3D, book 7.3), each on the
 # approximated terrain of its data/ folder. Reports particles, the steps to rest, wall time
 # (median of BENCH_RUNS runs, default 1: the 3D run takes minutes), particle-steps/s and the
 # runout against the book's number (docs/validation-terrain.md has the whole comparison).
@@ -10,7 +10,7 @@ ROOT=$(cd "$(dirname "$0")/../.." && pwd)
 . "$ROOT/bench/common.sh"
 RUNS=${BENCH_RUNS:-1}
 mkdir -p "$OUT"
-for c in landfill-sarajevo:0:800 landfill-bandung:0:700 landslide-tangjiashan:1:225; do
+for c in landfill-sarajevo:0:800 landfill-bandung:0:700 landfill-payatas:0:20 landslide-tangjiashan:1:225; do
   name=${c%%:*}; rest=${c#*:}; three=${rest%%:*}; book=${rest#*:}
   d="$OUT/$name"
   STEPS=100000 bench_point "$RUNS" "$B" "$ROOT/data/$name/scene.txt" "$d"
