@@ -124,6 +124,18 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
       }
     }
     if (count == 0) continue;  // every particle has left (outflow)
+    {
+      // The front of the mass: the particle with kMassFraction of the material behind it.
+      std::vector<std::pair<double, const std::vector<double>*>> order;
+      for (const auto& row : blk.rows)
+        if (material(row)) order.push_back({along(row), &row});
+      const std::size_t k = static_cast<std::size_t>(
+          std::floor(kMassFraction * static_cast<double>(order.size() - 1)));
+      std::nth_element(order.begin(), order.begin() + k, order.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+      fr.mass_front_x = (*order[k].second)[cx];
+      fr.mass_front_y = yof(*order[k].second);
+    }
     fr.mean_speed = sum_v / count;
     fr.com_x /= count;
     fr.com_y /= count;
@@ -135,6 +147,7 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
       const RunoutFrame& f0 = r.frames.front();
       fr.front_travel = travel(f0.front_x, f0.front_y, fr.front_x, fr.front_y);
       fr.rear_travel = travel(f0.rear_x, f0.rear_y, fr.rear_x, fr.rear_y);
+      fr.mass_front_travel = travel(f0.mass_front_x, f0.mass_front_y, fr.mass_front_x, fr.mass_front_y);
     } else {
       // The crown: the highest material point at the start.
       double zmax = -1e300;
@@ -166,6 +179,7 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
   const RunoutFrame& first = r.frames.front();
   const RunoutFrame& last = r.frames.back();
   r.runout = last.front_travel;
+  r.mass_runout = last.mass_front_travel;
   r.drop = r.crown_z - last.front_z;
   r.reach = three ? std::hypot(last.front_x - r.crown_x, last.front_y - r.crown_y)
                   : d * (last.front_x - r.crown_x);
@@ -203,13 +217,16 @@ void write_runout_table(const std::string& path, const Runout& r, const std::str
   os << ")\n";
   os << "# columns: time[s] front_x[m] front_z[m] front_travel[m] front_speed[m/s] rear_x[m] "
         "rear_z[m] rear_travel[m] rear_speed[m/s] mean_speed[m/s] max_speed[m/s] com_x[m] "
-        "com_z[m]" << (r.three ? " front_y[m] rear_y[m] com_y[m]" : "") << "\n";
+        "com_z[m]" << (r.three ? " front_y[m] rear_y[m] com_y[m]" : "")
+     << " mass_front_x[m] mass_front_travel[m]" << (r.three ? " mass_front_y[m]" : "") << "\n";
   for (const RunoutFrame& fr : r.frames) {
     os << fr.time << " " << fr.front_x << " " << fr.front_z << " " << fr.front_travel << " "
        << fr.front_speed << " " << fr.rear_x << " " << fr.rear_z << " " << fr.rear_travel << " "
        << fr.rear_speed << " " << fr.mean_speed << " " << fr.max_speed << " " << fr.com_x << " "
        << fr.com_z;
     if (r.three) os << " " << fr.front_y << " " << fr.rear_y << " " << fr.com_y;
+    os << " " << fr.mass_front_x << " " << fr.mass_front_travel;
+    if (r.three) os << " " << fr.mass_front_y;
     os << "\n";
   }
   f.commit();
@@ -321,7 +338,7 @@ std::string runout_summary(const Runout& r) {
   char buf[2048];
   std::snprintf(buf, sizeof buf,
                 "direction %+d\ndirection_x %.4f\ndirection_y %.4f\n"
-                "runout_m %.6g\n"
+                "runout_m %.6g\nmass_runout_m %.6g\n"
                 "front_travel_m %.6g\nrear_travel_m %.6g\n"
                 "crown_x_m %.6g\ncrown_z_m %.6g\n"
                 "drop_H_m %.6g\nreach_L_m %.6g\nfahrboeschung_deg %.4g\nH_over_L %.4g\n"
@@ -331,7 +348,7 @@ std::string runout_summary(const Runout& r) {
                 "peak_speed_m_s %.4g\npeak_speed_time_s %.4g\n"
                 "duration_s %.4g\n"
                 "deposit_max_depth_m %.4g\ndeposit_mean_depth_m %.4g\n",
-                r.direction, r.three ? r.dir_x : double(r.direction), r.three ? r.dir_y : 0.0, r.runout, r.frames.back().front_travel, r.frames.back().rear_travel,
+                r.direction, r.three ? r.dir_x : double(r.direction), r.three ? r.dir_y : 0.0, r.runout, r.mass_runout, r.frames.back().front_travel, r.frames.back().rear_travel,
                 r.crown_x, r.crown_z, r.drop, r.reach, r.fahrboeschung_deg,
                 r.reach > 0 ? r.drop / r.reach : 0.0, r.com_drop, r.com_travel, r.peak_front_speed,
                 r.peak_front_time, r.peak_rear_speed, r.peak_rear_time, r.peak_speed,

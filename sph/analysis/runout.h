@@ -19,7 +19,11 @@ struct RunoutFrame {
   double mean_speed = 0.0, max_speed = 0.0;
   double com_x = 0.0, com_z = 0.0;  // centre of mass (particles of equal mass)
   double front_y = 0.0, rear_y = 0.0, com_y = 0.0;  // 3D
+  // The front of the mass: the particle with kMassFraction of the material behind it along the
+  // direction of motion (the few particles that spray ahead are left out).
+  double mass_front_x = 0.0, mass_front_y = 0.0, mass_front_travel = 0.0;
 };
+constexpr double kMassFraction = 0.99;
 
 struct SectionBin {
   double x = 0.0;                   // bin centre [m]
@@ -37,6 +41,7 @@ struct Runout {
   std::vector<RunoutFrame> frames;
   std::vector<SectionBin> section;  // empty without TERRAIN.DAT
   double runout = 0.0;              // horizontal travel of the front [m]
+  double mass_runout = 0.0;         // the same for the front of the mass (99 % behind it) [m]
   double crown_x = 0.0, crown_y = 0.0, crown_z = 0.0;  // highest point of the mass at the start
   double drop = 0.0, reach = 0.0;   // H and L of the Fahrboeschung: crown to final front tip
   double fahrboeschung_deg = 0.0;   // atan(H / L)

@@ -30,6 +30,9 @@ TEST(Runout, FrontRearAndFahrboeschungOfATwoFrame2DRun) {
   EXPECT_DOUBLE_EQ(r.frames[1].rear_travel, 10);
   EXPECT_DOUBLE_EQ(r.frames[1].front_speed, 4);
   EXPECT_DOUBLE_EQ(r.runout, 10);
+  // The front of the mass (99 % behind it): with three particles, the middle one.
+  EXPECT_DOUBLE_EQ(r.frames[1].mass_front_x, -9);
+  EXPECT_DOUBLE_EQ(r.mass_runout, 10);
   // Crown: the highest particle at the start (0, 4); the final front tip at (-10, 1).
   EXPECT_DOUBLE_EQ(r.drop, 3);
   EXPECT_DOUBLE_EQ(r.reach, 10);
