@@ -80,26 +80,8 @@ int body(int argc, char** argv) {
   const std::string prov = sph::io::provenance("discretize", argc, argv);
   if (scene.has_terrain3) {
     sph::geometry::Terrain3Grid grid;
-    auto d = sph::geometry::discretize_terrain3(scene.terrain3, scene.params, scene.path, grid);
-    // Tracks by map point: the material particle nearest in plan (then the highest).
-    for (const sph::geometry::TrackSpec& t : scene.tracks) {
-      if (t.by_id) {
-        if (t.id > d.params.particle_count)
-          throw sph::InputError({scene.path, t.line, "track id"}, "no such particle");
-        d.params.tracks.push_back({t.id, t.label});
-        continue;
-      }
-      const double x = t.at.x - grid.origin_x, y = t.at.y - grid.origin_y;
-      int best = -1;
-      double bd = 1e300;
-      for (int i = 0; i < d.particles.size(); ++i) {
-        if (d.particles.pmat[i] == 0) continue;
-        const double e = std::hypot(d.particles.x[i].x - x, d.particles.x[i].y - y) -
-                         1e-9 * d.particles.x[i].z;
-        if (e < bd) { bd = e; best = i; }
-      }
-      d.params.tracks.push_back({d.particles.id[best], t.label});
-    }
+    const auto d = sph::geometry::discretize_terrain3(scene.terrain3, scene.params, scene.tracks,
+                                                      scene.path, grid);
     report(scene, d, out, prov);
     const double dx = d.params.spacing;
     const double got = d.material_counts.front().second * dx * dx * dx;

@@ -21,6 +21,41 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
   return ys[k - 1] + (ys[k] - ys[k - 1]) * (x - xs[k - 1]) / (xs[k] - xs[k - 1]);
 }
 
+// The flow over the cells of a bed (the bins of a section in 2D, the cells of a map in 3D),
+// frame by frame: per cell the top of the highest particle, the largest speed and rho v^2 of
+// the frame, folded into the maxima over the frames, the first arrival and the last depth.
+struct FlowCells {
+  explicit FlowCells(const std::vector<double>& bed_z)
+      : bed(bed_z), top(bed.size()), vmax(bed.size()), pmax(bed.size()), depth0(bed.size(), 0.0),
+        max_depth(bed.size(), 0.0), max_speed(bed.size(), 0.0), max_pressure(bed.size(), 0.0),
+        arrival(bed.size(), std::numeric_limits<double>::quiet_NaN()), last_depth(bed.size(), 0.0) {}
+  void begin_frame() {
+    std::fill(top.begin(), top.end(), -1e300);
+    std::fill(vmax.begin(), vmax.end(), 0.0);
+    std::fill(pmax.begin(), pmax.end(), 0.0);
+  }
+  // A particle of speed v and density rho whose top (centre plus half a spacing) is at z_top.
+  void add(std::size_t c, double z_top, double v, double rho) {
+    top[c] = std::max(top[c], z_top);
+    vmax[c] = std::max(vmax[c], v);
+    pmax[c] = std::max(pmax[c], rho * v * v);
+  }
+  void end_frame(double time, bool first) {
+    for (std::size_t c = 0; c < bed.size(); ++c) {
+      const double depth =
+          top[c] > -1e299 && std::isfinite(bed[c]) ? std::max(0.0, top[c] - bed[c]) : 0.0;
+      if (first) depth0[c] = depth;
+      if (depth > 0 && std::isnan(arrival[c])) arrival[c] = time;
+      max_depth[c] = std::max(max_depth[c], depth);
+      max_speed[c] = std::max(max_speed[c], vmax[c]);
+      max_pressure[c] = std::max(max_pressure[c], pmax[c]);
+      last_depth[c] = depth;
+    }
+  }
+  std::vector<double> bed, top, vmax, pmax;
+  std::vector<double> depth0, max_depth, max_speed, max_pressure, arrival, last_depth;
+};
+
 }  // namespace
 
 Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrain, double bin,
@@ -91,7 +126,9 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     s.surface0 = interpolate(tx, tsurf, std::min(s.x, tx.back()));
   }
 
-  std::vector<double> top(nbins), vmax(nbins), pmax(nbins);
+  std::vector<double> bin_bed(nbins);
+  for (long b = 0; b < nbins; ++b) bin_bed[b] = r.section[b].bed;
+  FlowCells cells(bin_bed);
   double peak_mean = 0.0, peak_mean_time = 0.0;
   for (std::size_t f = 0; f < blocks.size(); ++f) {
     const io::TableBlock& blk = blocks[f];
@@ -99,9 +136,7 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     fr.time = blk.time;
     double best = -1e300, worst = 1e300, sum_v = 0.0;
     long count = 0;
-    std::fill(top.begin(), top.end(), -1e300);
-    std::fill(vmax.begin(), vmax.end(), 0.0);
-    std::fill(pmax.begin(), pmax.end(), 0.0);
+    cells.begin_frame();
     for (const auto& row : blk.rows) {
       if (!material(row)) continue;
       const double v = speed(row), s = along(row);
@@ -115,12 +150,8 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
       ++count;
       if (nbins) {
         const long b = static_cast<long>(std::floor((row[cx] - x_lo) / bin));
-        if (b >= 0 && b < nbins) {
-          top[b] = std::max(top[b], row[cz] + 0.5 * bin);
-          vmax[b] = std::max(vmax[b], v);
-          const double rho = crho >= 0 ? row[crho] : density;
-          pmax[b] = std::max(pmax[b], rho * v * v);
-        }
+        if (b >= 0 && b < nbins)
+          cells.add(b, row[cz] + 0.5 * bin, v, crho >= 0 ? row[crho] : density);
       }
     }
     if (count == 0) continue;  // every particle has left (outflow)
@@ -163,19 +194,19 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     if (fr.rear_speed > r.peak_rear_speed) { r.peak_rear_speed = fr.rear_speed; r.peak_rear_time = fr.time; }
     if (fr.max_speed > r.peak_speed) { r.peak_speed = fr.max_speed; r.peak_speed_time = fr.time; }
     if (fr.mean_speed > peak_mean) { peak_mean = fr.mean_speed; peak_mean_time = fr.time; }
-    for (long b = 0; b < nbins; ++b) {
-      SectionBin& s = r.section[b];
-      const double depth = top[b] > -1e299 ? std::max(0.0, top[b] - s.bed) : 0.0;
-      if (r.frames.empty()) s.depth0 = depth;
-      if (depth > 0 && s.arrival < 0) s.arrival = fr.time;
-      s.max_depth = std::max(s.max_depth, depth);
-      s.max_speed = std::max(s.max_speed, vmax[b]);
-      s.max_pressure = std::max(s.max_pressure, pmax[b]);
-      s.final_depth = depth;
-    }
+    cells.end_frame(fr.time, r.frames.empty());
     r.frames.push_back(fr);
   }
   if (r.frames.empty()) throw InputError({move.path(), 0, "pmat"}, "no frame holds material");
+  for (long b = 0; b < nbins; ++b) {
+    SectionBin& s = r.section[b];
+    s.depth0 = cells.depth0[b];
+    s.max_depth = cells.max_depth[b];
+    s.max_speed = cells.max_speed[b];
+    s.max_pressure = cells.max_pressure[b];
+    s.arrival = std::isnan(cells.arrival[b]) ? -1.0 : cells.arrival[b];
+    s.final_depth = cells.last_depth[b];
+  }
   const RunoutFrame& first = r.frames.front();
   const RunoutFrame& last = r.frames.back();
   r.runout = last.front_travel;
@@ -252,26 +283,12 @@ HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed,
   const int cx = move.require("x"), cy = move.require("y"), cz = move.require("z");
   const int cvx = move.require("vx"), cvy = move.require("vy"), cvz = move.require("vz");
   const int cmat = move.require("pmat"), crho = move.column("rho");
-  HazardMaps h;
-  h.bed = bed;
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  auto blank = [&](double fill) {
-    geometry::Raster r = bed;
-    std::fill(r.z.begin(), r.z.end(), fill);
-    return r;
-  };
-  h.max_depth = blank(0.0);
-  h.max_speed = blank(0.0);
-  h.max_pressure = blank(0.0);
-  h.arrival = blank(nan);
-  h.deposit = blank(0.0);
   const double dx = bed.cell_x;
   const int cols = bed.cols, rows = bed.rows;
-  std::vector<double> top(bed.z.size()), vmax(bed.z.size()), pmax(bed.z.size());
+  FlowCells cells(bed.z);
+  bool first = true;
   for (const io::TableBlock& blk : move.blocks()) {
-    std::fill(top.begin(), top.end(), -1e300);
-    std::fill(vmax.begin(), vmax.end(), 0.0);
-    std::fill(pmax.begin(), pmax.end(), 0.0);
+    cells.begin_frame();
     for (const auto& row : blk.rows) {
       if (row[cmat] < 0.5) continue;
       // Local coordinates: column i from the west edge, row j from the south edge; raster
@@ -279,21 +296,26 @@ HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed,
       const long i = static_cast<long>(std::floor(row[cx] / dx));
       const long j = static_cast<long>(std::floor(row[cy] / dx));
       if (i < 0 || j < 0 || i >= cols || j >= rows) continue;
-      const std::size_t c = static_cast<std::size_t>(rows - 1 - j) * cols + i;
       const double v = std::sqrt(row[cvx] * row[cvx] + row[cvy] * row[cvy] + row[cvz] * row[cvz]);
-      top[c] = std::max(top[c], row[cz] + 0.5 * dx);
-      vmax[c] = std::max(vmax[c], v);
-      pmax[c] = std::max(pmax[c], (crho >= 0 ? row[crho] : density) * v * v);
+      cells.add(static_cast<std::size_t>(rows - 1 - j) * cols + i, row[cz] + 0.5 * dx, v,
+                crho >= 0 ? row[crho] : density);
     }
-    for (std::size_t c = 0; c < top.size(); ++c) {
-      const double depth = top[c] > -1e299 && std::isfinite(bed.z[c]) ? std::max(0.0, top[c] - bed.z[c]) : 0.0;
-      if (depth > 0 && std::isnan(h.arrival.z[c])) h.arrival.z[c] = blk.time;
-      h.max_depth.z[c] = std::max(h.max_depth.z[c], depth);
-      h.max_speed.z[c] = std::max(h.max_speed.z[c], vmax[c]);
-      h.max_pressure.z[c] = std::max(h.max_pressure.z[c], pmax[c]);
-      h.deposit.z[c] = depth;
-    }
+    cells.end_frame(blk.time, first);
+    first = false;
   }
+  HazardMaps h;
+  h.bed = bed;
+  auto map = [&](const std::vector<double>& values) {
+    geometry::Raster r = bed;
+    r.z = values;
+    return r;
+  };
+  h.max_depth = map(cells.max_depth);
+  h.max_speed = map(cells.max_speed);
+  h.max_pressure = map(cells.max_pressure);
+  h.arrival = map(cells.arrival);
+  h.deposit = map(cells.last_depth);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   for (geometry::Raster* r : {&h.max_depth, &h.max_speed, &h.max_pressure, &h.deposit})
     for (std::size_t c = 0; c < r->z.size(); ++c)
       if (!std::isfinite(bed.z[c])) r->z[c] = nan;
@@ -310,19 +332,21 @@ void write_hazard_table(const std::string& path, const HazardMaps& h, const std:
         "arrival[s] deposit[m]\n";
   const geometry::Raster& b = h.bed;
   const double dx = b.cell_x, dy = std::abs(b.cell_y);
-  auto z = [&](int c, int r) {
-    c = std::max(0, std::min(b.cols - 1, c));
-    r = std::max(0, std::min(b.rows - 1, r));
+  // The bed at a neighbour of a cell; the cell's own where the neighbour is off the grid or
+  // holds no data.
+  auto z = [&](int c, int r, double own) {
+    if (c < 0 || r < 0 || c >= b.cols || r >= b.rows) return own;
     const double v = b.value(c, r);
-    return std::isfinite(v) ? v : b.value(std::max(0, std::min(b.cols - 1, c)), r);
+    return std::isfinite(v) ? v : own;
   };
   // Light from the north-west (azimuth 315 deg), 45 deg above the horizon.
-  const double lx = -std::sqrt(0.5) * std::sqrt(0.5), ly = std::sqrt(0.5) * std::sqrt(0.5), lz = std::sqrt(0.5);
+  const double lx = -0.5, ly = 0.5, lz = std::sqrt(0.5);
   for (int r = 0; r < b.rows; ++r) {
     for (int c = 0; c < b.cols; ++c) {
       const std::size_t k = static_cast<std::size_t>(r) * b.cols + c;
-      const double gx = (z(c + 1, r) - z(c - 1, r)) / (2 * dx);
-      const double gy = (z(c, r - 1) - z(c, r + 1)) / (2 * dy);  // rows run south
+      const double own = b.z[k];
+      const double gx = (z(c + 1, r, own) - z(c - 1, r, own)) / (2 * dx);
+      const double gy = (z(c, r - 1, own) - z(c, r + 1, own)) / (2 * dy);  // rows run south
       const double len = std::sqrt(1 + gx * gx + gy * gy);
       const double shade = std::max(0.0, (-gx * lx - gy * ly + lz) / len);
       os << b.centre_x(c) << " " << b.centre_y(r) << " " << b.z[k] << " " << shade << " "

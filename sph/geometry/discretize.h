@@ -27,7 +27,10 @@ Discretization discretize(const Scene& scene);
 // surface per column, the release volume of the rasters). Throws InputError naming the raster
 // or the scene line: no overlap of the region with the ground raster, a sliding surface above
 // the ground, no-data inside the release, no release.
+// A track by map point follows the material particle nearest it in plan (the highest of a
+// column).
 Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& params,
+                                    const std::vector<TrackSpec>& tracks,
                                     const std::string& scene_path, Terrain3Grid& grid);
 
 }  // namespace sph::geometry

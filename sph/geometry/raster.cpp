@@ -1,5 +1,6 @@
 #include "sph/geometry/raster.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -16,9 +17,8 @@ double sample(const Raster& r, double x, double y) {
   const double fr = (y - r.y0) / r.cell_y - 0.5;
   const double eps = 1e-9;
   if (fc < -eps || fr < -eps || fc > r.cols - 1 + eps || fr > r.rows - 1 + eps) return nan;
-  int c = static_cast<int>(std::floor(fc)), w = static_cast<int>(std::floor(fr));
-  c = std::max(0, std::min(c, r.cols - 2 < 0 ? 0 : r.cols - 2));
-  w = std::max(0, std::min(w, r.rows - 2 < 0 ? 0 : r.rows - 2));
+  const int c = std::clamp(static_cast<int>(std::floor(fc)), 0, std::max(0, r.cols - 2));
+  const int w = std::clamp(static_cast<int>(std::floor(fr)), 0, std::max(0, r.rows - 2));
   const int c1 = std::min(c + 1, r.cols - 1), w1 = std::min(w + 1, r.rows - 1);
   const double a = std::max(0.0, std::min(1.0, fc - c)), b = std::max(0.0, std::min(1.0, fr - w));
   const double z00 = r.value(c, w), z10 = r.value(c1, w), z01 = r.value(c, w1), z11 = r.value(c1, w1);

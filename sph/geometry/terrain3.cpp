@@ -36,6 +36,7 @@ double release_depth(const Terrain3Spec& t, double x, double y, double zg) {
 }  // namespace
 
 Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& params,
+                                    const std::vector<TrackSpec>& tracks,
                                     const std::string& scene_path, Terrain3Grid& g) {
   const double dx = params.spacing;
   const Raster& dem = t.ground;
@@ -188,6 +189,24 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
   out.params.particle_count = n;
   out.params.tracks.clear();
   out.params.gauges.clear();
+  for (const TrackSpec& tr : tracks) {
+    if (tr.by_id) {
+      if (tr.id > n)
+        throw InputError({scene_path, tr.line, "track id"},
+                         "particle " + std::to_string(tr.id) + " does not exist (N = " +
+                             std::to_string(n) + ")");
+      out.params.tracks.push_back({tr.id, tr.label});
+      continue;
+    }
+    const double x = tr.at.x - g.origin_x, y = tr.at.y - g.origin_y;
+    int best = 0;
+    double bd = 1e300;
+    for (int i = 0; i < static_cast<int>(material.size()); ++i) {
+      const double e = std::hypot(s.x[i].x - x, s.x[i].y - y) - 1e-9 * s.x[i].z;
+      if (e < bd) { bd = e; best = i; }
+    }
+    out.params.tracks.push_back({s.id[best], tr.label});
+  }
   return out;
 }
 

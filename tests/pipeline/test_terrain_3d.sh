@@ -62,6 +62,18 @@ awk '/^#/ || NF < 9 { next }
         exit !(dmax > 0.09 && dmax < 0.18 && vol > 0.0036 && vol < 0.0044 && noarr == 0) }' "$W/r3/HAZARD.DAT" \
   || fail "hazard maps"
 
+# A track by map point: the material particle nearest in plan, the highest of its column.
+# 1.dat is in the local frame, whose origin is the raster's west edge, map x = -0.11: the
+# column nearest map (0.17, 0.11) stands at local (0.29, 0.11), its top particle near the
+# block's top, 0.1 m above the slope (z 0.41 there).
+cp "$D/ground.tif" "$D/slip.tif" "$W/"
+{ cat "$D/scene.txt"; echo "track top 0.17 0.11"; } > "$W/track.txt"
+"$B/discretize" "$W/track.txt" -o "$W/track" 2>"$W/track.log" || { cat "$W/track.log"; fail "track"; }
+id=$(awk '$2 == "TRACK" && $3 == "top" { print $1 }' "$W/track/2.dat")
+awk -v id="$id" '!/^#/ && $1 == id { exit !($2 > 0.27 && $2 < 0.31 && $3 > 0.1 && $3 < 0.12 && $4 > 0.47) }' \
+  "$W/track/1.dat" || fail "the track by map point found particle $id"
+echo "track by map point: particle $id"
+
 # Bad input.
 . "$S/tests/pipeline/refusal.sh"
 cp "$D/ground.tif" "$D/slip.tif" "$W/"
