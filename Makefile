@@ -10,7 +10,7 @@ DEBS     = cmake g++ make libeigen3-dev libboost-filesystem-dev libgtest-dev gnu
 export OMP_NUM_THREADS ?= 2
 export OMP_WAIT_POLICY ?= PASSIVE
 
-.PHONY: all deps build demo test run plots bench bench-scale flume-geometry figures validate references clean help
+.PHONY: all deps build tools demo test run plots bench bench-scale flume-geometry figures validate references clean help
 
 all: build
 
@@ -47,22 +47,27 @@ $(BUILD)/CMakeCache.txt: | deps
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
+# The demo, a scene run and its pictures need only the pipeline's tools, not the test suite.
+TOOLS = discretize fc dlsph plotmove plotstep validate
+tools: deps $(BUILD)/CMakeCache.txt
+	cmake --build $(BUILD) -j $(JOBS) --target $(TOOLS)
+
 test: build
 	cd $(BUILD) && OMP_NUM_THREADS=1 ctest --output-on-failure -j $(JOBS)
 
-run: build
+run: tools
 	@test -f data/$(CASE)/scene.txt || { echo "no scene data/$(CASE)/scene.txt"; exit 1; }
 	mkdir -p $(OUT)/$(CASE)
 	$(BIN)/discretize data/$(CASE)/scene.txt -o $(OUT)/$(CASE)
 	$(BIN)/fc -C $(OUT)/$(CASE)
 	$(BIN)/dlsph -C $(OUT)/$(CASE)
 
-plots: build
+plots: tools
 	@test -f $(OUT)/$(CASE)/MOVE.MGF || { echo "run it first: make run CASE=$(CASE)"; exit 1; }
 	$(BIN)/plotmove -C $(OUT)/$(CASE)
 	$(BIN)/plotstep -C $(OUT)/$(CASE) $$(test -f $(OUT)/$(CASE)/FORCE.DAT && echo --force FORCE.DAT)
 
-demo: build
+demo: tools
 	$(MAKE) --no-print-directory run CASE=dambreak
 	$(MAKE) --no-print-directory plots CASE=dambreak
 	$(BIN)/validate martin-moyce $(OUT)/dambreak
