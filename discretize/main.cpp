@@ -6,8 +6,11 @@
 
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
+#include "sph/core/memory.h"
+#include "sph/geometry/particle_estimate.h"
 #include "sph/geometry/discretize.h"
 #include "sph/geometry/extrude.h"
+#include "sph/io/file_digest.h"
 #include "sph/io/parameters_file.h"
 #include "sph/io/particles_file.h"
 #include "sph/io/provenance.h"
@@ -20,9 +23,9 @@ namespace {
 
 template <int D>
 void report(const sph::io::Scene& scene, const sph::geometry::DiscretizationOf<D>& d,
-            const std::string& out, const std::string& prov) {
-  sph::io::write_particles(out + "/1.dat", d.particles, prov);
-  sph::io::write_parameters(out + "/2.dat", d.params, prov);
+            const std::string& out, const std::string& prov, const std::string& from) {
+  sph::io::write_particles(out + "/1.dat", d.particles, prov, from);
+  sph::io::write_parameters(out + "/2.dat", d.params, prov, from);
   std::cerr << "discretize: " << (scene.title.empty() ? scene.path : scene.title) << ": "
             << (D == 3 ? "3D, " : "") << d.particles.size() << " particles, spacing "
             << d.params.spacing << " m, h " << d.params.smoothing_length << " m\n";
@@ -59,6 +62,24 @@ void report(const sph::io::Scene& scene, const sph::geometry::DiscretizationOf<D
     std::cerr << "  track " << t.label << ": particle " << t.id << "\n";
 }
 
+// A spacing far too fine for the machine is refused before anything is allocated, with the
+// estimate and the limit.
+void check_size(const sph::io::Scene& scene, double max_gb) {
+  const double n = sph::geometry::estimate_particles(scene);
+  const double per = scene.params.dimension == 3 ? sph::geometry::kRunBytesPerParticle3
+                                                 : sph::geometry::kRunBytesPerParticle2;
+  const double limit = max_gb > 0 ? max_gb * 1e9 : static_cast<double>(sph::available_memory_bytes());
+  if (!(limit > 0) || n * per <= limit) return;
+  char msg[400];
+  std::snprintf(msg, sizeof msg,
+                "spacing %g m gives about %.3g particles; a run of them needs about %.3g GB "
+                "(%.0f bytes per particle), more than the %.3g GB %s; choose a larger spacing%s",
+                scene.params.spacing, n, n * per / 1e9, per, limit / 1e9,
+                max_gb > 0 ? "given by --max-memory" : "this machine has available",
+                max_gb > 0 ? "" : " or raise the limit with --max-memory GB");
+  throw sph::InputError({scene.path, scene.spacing_line, "spacing"}, msg);
+}
+
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
       "discretize", "SCENE [-o DIR] [-C DIR]",
@@ -66,10 +87,13 @@ int body(int argc, char** argv) {
       "pseudo-boundary layers along its wall polylines and writes 1.dat and 2.dat\n"
       "(docs/formats.md). Particle counts go to stderr.",
       {{"-C", "", "DIR", "work in DIR (default: the current directory)"},
-       {"-o", "", "DIR", "write 1.dat and 2.dat to DIR (default: the work directory)"}},
+       {"-o", "", "DIR", "write 1.dat and 2.dat to DIR (default: the work directory)"},
+       {"--max-memory", "", "GB", "largest memory a run of the scene may need (default: what the machine has available)"}},
       1);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().empty()) cli.problem("missing the scene file");
+  const double max_gb = cli.get_double("--max-memory", 0.0);
+  if (cli.has("--max-memory") && !(max_gb > 0)) cli.problem("--max-memory: must be positive [GB]");
   cli.finish();
   const std::string work = cli.get("-C", ".");
   if (work != ".") boost::filesystem::current_path(work);
@@ -77,12 +101,17 @@ int body(int argc, char** argv) {
   if (out != ".") boost::filesystem::create_directories(out);
 
   const sph::io::Scene scene = sph::io::read_scene(cli.positional()[0]);
+  check_size(scene, max_gb);
   const std::string prov = sph::io::provenance("discretize", argc, argv);
+  // 1.dat and 2.dat both record the scene they were made from: fc refuses a pair from two
+  // different runs.
+  const std::string from = sph::io::digest_text({sph::io::digest_of(
+      scene.path, boost::filesystem::path(scene.path).filename().string())});
   if (scene.has_terrain3) {
     sph::geometry::Terrain3Grid grid;
     const auto d = sph::geometry::discretize_terrain3(scene.terrain3, scene.params, scene.tracks,
                                                       scene.path, grid);
-    report(scene, d, out, prov);
+    report(scene, d, out, prov, from);
     const double dx = d.params.spacing;
     const double got = d.material_counts.front().second * dx * dx * dx;
     const double input = grid.release_volume;
@@ -102,9 +131,9 @@ int body(int argc, char** argv) {
               << std::to_string(grid.origin_x) << ", " << std::to_string(grid.origin_y)
               << "); BED.tif, SURFACE.tif\n";
   } else if (scene.params.dimension == 3)
-    report(scene, sph::geometry::discretize3(scene), out, prov);
+    report(scene, sph::geometry::discretize3(scene), out, prov, from);
   else
-    report(scene, sph::geometry::discretize(scene), out, prov);
+    report(scene, sph::geometry::discretize(scene), out, prov, from);
   return 0;
 }
 

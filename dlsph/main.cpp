@@ -1,5 +1,6 @@
 // dlsph: FC.DAT (or a restart state) + 2.dat -> STEP.DAT, MOVE.MGF, FORCE.DAT (book 3.1,
 // dlsph.exe). Progress on stderr; nothing on stdout.
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <iostream>
@@ -8,10 +9,12 @@
 
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
+#include "sph/io/file_digest.h"
 #include "sph/io/parameters_file.h"
 #include "sph/io/provenance.h"
 #include "sph/io/state_file.h"
 #include "sph/model/particle_checks.h"
+#include "sph/output/book_layout.h"
 #include "sph/run/interrupt.h"
 #include "sph/run/run.h"
 
@@ -29,6 +32,7 @@ int body(int argc, char** argv) {
        {"--restart", "", "FILE", "start from a state written by dlsph (e.g. RESTART.DAT) and append to the outputs"},
        {"--no-substep", "", "", "stop instead of sub-stepping when DT is unstable"},
        {"--vtk", "", "", "also write ParaView frames MOVE.pvd + MOVE_NNNNN.vtu (as VTK 1 in 2.dat)"},
+       {"--legacy-output", "", "", "also write book/MOVE.MGF and book/STEP.DAT in the book's layouts (bare numbers)"},
        {"--quiet", "-q", "", "no progress lines"}},
       0);
   if (!cli.parse(argc, argv)) return 0;
@@ -67,11 +71,25 @@ int body(int argc, char** argv) {
     constexpr int D = decltype(dim)::value;
     sph::ParticleSetOf<D> s =
         sph::io::read_state<D>(state, p.mode, p.particle_count, header, p.outflow == 1);
-    sph::model::check_speeds(s, state, 3);
+    // A state records the 1.dat and 2.dat fc made it from: one left from an earlier fc run
+    // (fc failed since, or 2.dat was edited) is refused. A restart may go on with an edited
+    // 2.dat (more steps, another output interval), not with another 1.dat.
+    std::vector<sph::io::FileDigest> from = header.sources;
+    if (cli.has("--restart"))
+      from.erase(std::remove_if(from.begin(), from.end(),
+                                [](const sph::io::FileDigest& d) { return d.name != "1.dat"; }),
+                 from.end());
+    sph::io::check_made_from(state, from, ".", "run fc again");
+    sph::model::check_speeds(s, state, header.first_row_line - 1);
     return sph::run::run_simulation(p, s, header, opt);
   };
   const sph::run::RunSummary sum = p.dimension == 3 ? run(std::integral_constant<int, 3>{})
                                                     : run(std::integral_constant<int, 2>{});
+  if (cli.has("--legacy-output")) {
+    const int frames = sph::output::write_book_layouts(".");
+    std::cerr << "dlsph: book/MOVE.MGF (" << frames
+              << " snapshots) and book/STEP.DAT in the book's layouts\n";
+  }
   // Interrupted: outputs closed and RESTART.DAT written; the shell's status of that signal.
   if (sum.interrupted_by) {
     std::cerr << "dlsph: interrupted at step " << sum.steps + header.step

@@ -93,6 +93,10 @@ struct Parameters {
   std::vector<Track> tracks;
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]
 
+  // 2.dat was in the book's layout (ten bare values, io/book_files.h): the spacing, h and the
+  // tracks are not in it and were derived from the 1.dat beside it.
+  bool book_layout = false;
+
   Vec2 gravity() const { return {gx, gy}; }
   template <int D>
   Vec<D> gravity() const {

@@ -1,5 +1,7 @@
 #include "sph/core/cli.h"
 
+#include <boost/filesystem.hpp>
+
 #include <iostream>
 #include <sstream>
 
@@ -112,6 +114,29 @@ std::string Parser::usage() const {
   return os.str();
 }
 
+namespace {
+
+// A folder or file operation that failed, said as what the tool was doing, the path and the
+// system's reason ("cannot work in the folder /x: No such file or directory"), instead of the
+// library's own text.
+std::string folder_error_text(const boost::filesystem::filesystem_error& e) {
+  const std::string what = e.what();
+  const std::string prefix = "boost::filesystem::";
+  std::string op = what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+  op = op.substr(0, op.find(':'));
+  std::string doing = "cannot use";
+  if (op == "current_path") doing = "cannot work in the folder";
+  else if (op == "create_directory" || op == "create_directories") doing = "cannot make the folder";
+  else if (op == "rename" || op == "copy_file" || op == "copy") doing = "cannot write";
+  else if (op == "remove" || op == "remove_all") doing = "cannot remove";
+  else if (op == "status" || op == "file_size" || op == "directory_iterator::construct") doing = "cannot read";
+  std::string text = doing + " " + (e.path1().empty() ? std::string("(no path)") : e.path1().string());
+  if (!e.path2().empty()) text += " (to " + e.path2().string() + ")";
+  return text + ": " + e.code().message();
+}
+
+}  // namespace
+
 int guarded_main(const std::string& tool, int (*body)(int, char**), int argc, char** argv) {
   try {
     return body(argc, argv);
@@ -123,6 +148,9 @@ int guarded_main(const std::string& tool, int (*body)(int, char**), int argc, ch
     return 1;
   } catch (const NumericalError& e) {
     std::cerr << tool << ": stopped: " << e.what() << "\n";
+    return 1;
+  } catch (const boost::filesystem::filesystem_error& e) {
+    std::cerr << tool << ": error: " << folder_error_text(e) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << tool << ": error: " << e.what() << "\n";

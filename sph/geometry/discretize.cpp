@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -14,6 +15,14 @@
 namespace sph::geometry {
 
 namespace {
+// The distance from p to the nearest edge of a closed contour.
+double distance_to_edge(const Polygon& poly, Vec2 p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < poly.size(); ++k)
+    d = std::min(d, distance_to_segment(p, poly[k], poly[(k + 1) % poly.size()]));
+  return d;
+}
+
 std::string point_text(Vec2 p) {
   std::ostringstream os;
   os << "(" << p.x << ", " << p.y << ")";
@@ -29,17 +38,22 @@ Discretization discretize(const Scene& sc) {
   struct Item { Vec2 x, v, normal; int pmat, pnbf, layer, gauge, source_line; };
   std::vector<Item> material, boundary;
 
-  // Materials: the first contour listed that holds a lattice point owns it.
-  std::vector<Vec2> taken;
+  // Materials: contours must not overlap. Contours that share an edge meet without a common
+  // lattice point; a lattice point inside two contours (farther than round-off from the edge
+  // of the earlier one) is an overlap, refused with both lines.
   for (const MaterialSpec& m : sc.materials) {
     int count = 0;
     for (const Vec2& p : fill_lattice(m.contour, dx)) {
-      bool owned = false;
       for (const MaterialSpec& earlier : sc.materials) {
         if (&earlier == &m) break;
-        if (contains(earlier.contour, p)) { owned = true; break; }
+        if (contains(earlier.contour, p) && distance_to_edge(earlier.contour, p) > 1e-9 * dx)
+          throw sph::InputError(
+              {sc.path, m.line, "material"},
+              "contour overlaps the material contour of line " + std::to_string(earlier.line) +
+                  " (the lattice point " + point_text(p) +
+                  " lies inside both); give each region once, or split the contours along "
+                  "their common edge");
       }
-      if (owned) continue;
       Vec2 v = m.velocity;
       if (m.profile == "cantilever")
         v.y += cantilever_mode1_velocity(p.x - m.profile_args[0], m.profile_args[1],

@@ -52,6 +52,7 @@ struct Scene {
   std::string title;
   Parameters params;
   double smoothing_ratio = 0.0;  // h / dx when smoothing_length is not given
+  int spacing_line = 0;          // the line of 'spacing' (for the size check)
   // 3D (dimension 3): the walls and contours are drawn in the x-z section (points 'x z', z up)
   // and extruded across y from 0 to `width`; `side_walls` closes the two ends y = 0 and
   // y = width with wall layers.

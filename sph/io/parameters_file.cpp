@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sph/io/atomic_file.h"
+#include "sph/io/book_files.h"
 #include "sph/io/records.h"
 
 namespace sph::io {
@@ -38,7 +39,7 @@ std::string unquote(const std::string& s) {
 }  // namespace
 
 void write_parameters(const std::string& path, const Parameters& params,
-                      const std::string& provenance) {
+                      const std::string& provenance, const std::string& from) {
   Parameters p = params;
   AtomicFile f(path);
   std::ostream& os = f.stream();
@@ -54,11 +55,16 @@ void write_parameters(const std::string& path, const Parameters& params,
   line(os, std::to_string(p.gauges.size()), "NGAUGE", "force gauges (FORCE.DAT) [-]");
   for (std::size_t k = 0; k < p.gauges.size(); ++k)
     line(os, std::to_string(k + 1), "GAUGE", p.gauges[k]);
+  // The end marker: a 2.dat cut short (a full disk, a copy stopped half way) is refused instead
+  // of read with its tracks and gauges silently missing.
+  line(os, std::to_string(p.particle_count), "END", "end of 2.dat: the particle count again");
   os << "# " << provenance << '\n';
+  if (!from.empty()) os << "# from: " << from << '\n';
   f.commit();
 }
 
 Parameters read_parameters(const std::string& path) {
+  if (is_book_parameters(path)) return read_book_parameters(path);
   RecordFile file(path);
   const auto& recs = file.records();
   Parameters p;
@@ -87,7 +93,8 @@ Parameters read_parameters(const std::string& path) {
   for (; k < recs.size(); ++k) {
     const Record& r = recs[k];
     std::string key = key_of(r);
-    if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE") break;
+    if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE" || key == "END")
+      break;
     auto it = by_key.find(key);
     if (it == by_key.end()) file.fail(r, key, "unknown parameter name");
     const ParameterField& f = *it->second;
@@ -132,7 +139,16 @@ Parameters read_parameters(const std::string& path) {
       file.fail(r, "GAUGE", "gauges must be numbered 1, 2, ... in order");
     p.gauges.push_back(label.empty() ? "gauge" + std::to_string(index) : label);
   });
-  if (k < recs.size()) file.fail(recs[k], key_of(recs[k]), "unexpected line");
+  if (k >= recs.size())
+    throw InputError({path, recs.back().line, "END"},
+                     "the file ends without its last line 'N END': it was cut short (the lines "
+                     "after this one are missing)");
+  if (key_of(recs[k]) != "END") file.fail(recs[k], key_of(recs[k]), "unexpected line");
+  if (file.integer(recs[k], 0, "END") != p.particle_count)
+    file.fail(recs[k], "END", "must repeat the particle count N = " +
+                                  std::to_string(p.particle_count) + " of line " +
+                                  std::to_string(recs.front().line));
+  if (k + 1 < recs.size()) file.fail(recs[k + 1], key_of(recs[k + 1]), "line after END");
   auto problems = check_parameters(p);
   if (!problems.empty()) {
     std::string msg = "invalid parameters:";

@@ -8,9 +8,11 @@
 namespace sph::io {
 
 void write_parameters(const std::string& path, const Parameters& p,
-                      const std::string& provenance);
+                      const std::string& provenance, const std::string& from = "");
 // Reads and checks 2.dat. Fields may be omitted when they have a default; a field that does
 // not apply to the file's mode, an unknown name or a bad value is an error naming the line.
+// A 2.dat in the book's layout (bare values, io/book_files.h) is read as such, with book_layout
+// set and the spacing and tracks derived from the 1.dat beside it.
 Parameters read_parameters(const std::string& path);
 
 }  // namespace sph::io

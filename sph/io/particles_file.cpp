@@ -25,7 +25,7 @@ void put(std::ostream& os, const Vec<D>& a) {
 
 template <int D>
 void write_particles(const std::string& path, const ParticleSetOf<D>& s,
-                     const std::string& provenance) {
+                     const std::string& provenance, const std::string& from) {
   AtomicFile f(path);
   std::ostream& os = f.stream();
   os << "# " << provenance << "\n";
@@ -39,6 +39,7 @@ void write_particles(const std::string& path, const ParticleSetOf<D>& s,
     put<D>(os, s.normal[i]);
     os << ' ' << s.gauge[i] << '\n';
   }
+  if (!from.empty()) os << "# from: " << from << "\n";
   f.commit();
 }
 
@@ -91,8 +92,10 @@ ParticleSetOf<D> read_particles(const std::string& path) {
   return s;
 }
 
-template void write_particles(const std::string&, const ParticleSetOf<2>&, const std::string&);
-template void write_particles(const std::string&, const ParticleSetOf<3>&, const std::string&);
+template void write_particles(const std::string&, const ParticleSetOf<2>&, const std::string&,
+                              const std::string&);
+template void write_particles(const std::string&, const ParticleSetOf<3>&, const std::string&,
+                              const std::string&);
 template ParticleSetOf<2> read_particles<2>(const std::string&);
 template ParticleSetOf<3> read_particles<3>(const std::string&);
 

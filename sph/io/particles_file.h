@@ -9,7 +9,7 @@ namespace sph::io {
 
 template <int D>
 void write_particles(const std::string& path, const ParticleSetOf<D>& set,
-                     const std::string& provenance);
+                     const std::string& provenance, const std::string& from = "");
 // Reads the geometry fields; checks ids run 1..N, flags, normals and finiteness. A file of
 // the other dimension (11 against 14 columns) is refused with the reason.
 template <int D = 2>

@@ -176,6 +176,10 @@ Scene parse(const RecordFile& file) {
         }
       }
       read_points("material " + std::to_string(id), m.contour);
+      // A contour closed by repeating its first point (as drawn in most tools) is the same
+      // contour: the closing edge is implied.
+      if (m.contour.size() > 3 && norm(m.contour.back() - m.contour.front()) <= 1e-12 * (1.0 + norm(m.contour.front())))
+        m.contour.pop_back();
       if (m.contour.size() < 3) file.fail(r, "material", "a contour needs at least three points");
       auto cross = geometry::first_self_crossing(m.contour);
       if (cross.first >= 0)
@@ -440,6 +444,7 @@ Scene parse(const RecordFile& file) {
   }
   if (sc.materials.empty() && sc.walls.empty() && !sc.has_terrain3)
     throw InputError(whole, "the scene has neither boundaries nor materials");
+  if (given.count("spacing")) sc.spacing_line = given.find("spacing")->second->line;
   // The values are checked here, where they are first read, so that discretize never writes a
   // 2.dat that fc refuses: each problem names the scene line of its key.
   for (const std::string& problem : check_parameters(p)) {

@@ -89,6 +89,7 @@ void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
   std::snprintf(time_text, sizeof time_text, "%.12g", header.time);
   os << "# state: step " << header.step << " time " << time_text << " mode "
      << mode_family(mode) << "=" << mode_value(mode) << " particles " << s.size() << "\n";
+  if (!header.sources.empty()) os << "# from: " << digest_text(header.sources) << "\n";
   if (header.kinetic_peak > 0) {
     char peak[40];
     std::snprintf(peak, sizeof peak, "%.17g", header.kinetic_peak);
@@ -128,6 +129,8 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
         if (modestr != expect)
           file.fail(r, "mode", "state file is for " + modestr + " but 2.dat says " + expect);
         have_state = true;
+      } else if (word == "from:") {
+        header.sources = parse_digests(r.comment.substr(r.comment.find("from:") + 5), path, r.line);
       } else if (word == "run:") {
         std::string key;
         double value = 0.0;
@@ -141,6 +144,7 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
   }
   if (!have_state) throw InputError({path, 0, "state"}, "missing '# state:' header line");
   if (names.empty()) throw InputError({path, 0, "columns"}, "missing '# columns:' header line");
+  header.first_row_line = rows.empty() ? 0 : rows.front()->line;
   const long count = static_cast<long>(rows.size());
   if (count != expected_count && !(allow_fewer && count < expected_count))
     throw InputError({path, 0, "N"}, "holds " + std::to_string(count) +

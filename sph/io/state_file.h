@@ -4,7 +4,10 @@
 // and one particle a line. Only the fields the mode holds are written.
 #include <string>
 
+#include <vector>
+
 #include "sph/config/mode.h"
+#include "sph/io/file_digest.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::io {
@@ -15,6 +18,11 @@ struct StateHeader {
   // The peak kinetic energy of the material so far [J, per metre in 2D] (KESTOP, the at-rest
   // stop): a resumed run stops where an unbroken one would. 0: not recorded.
   double kinetic_peak = 0.0;
+  // What the state was made from ('# from:', sph/io/file_digest.h): fc records 1.dat and
+  // 2.dat, and dlsph carries the record into its checkpoints and restart files.
+  std::vector<FileDigest> sources;
+  // Read back: the file line of the first particle (for messages naming a particle's line).
+  int first_row_line = 0;
 };
 
 template <int D>

@@ -299,7 +299,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     const std::string link_tmp = ck1 + ".link";
     std::remove(link_tmp.c_str());
     if (::link(ck.c_str(), link_tmp.c_str()) == 0) std::rename(link_tmp.c_str(), ck1.c_str());
-    io::write_state<D>(ck, s, p.mode, {step, time, kinetic_peak}, opt.provenance);
+    io::write_state<D>(ck, s, p.mode, {step, time, kinetic_peak, start.sources}, opt.provenance);
     last_checkpoint = clock::now();
     last_checkpoint_step = step;
     ++sum.checkpoints;
@@ -466,7 +466,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   stepf.commit(stop_note);
   if (force) force->commit(stop_note);
   if (opt.write_restart)
-    io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time, kinetic_peak},
+    io::write_state<D>(join(opt.dir, "RESTART.DAT"), s, p.mode, {step, time, kinetic_peak, start.sources},
                        opt.provenance);
   if (!sum.interrupted_by) status.finished(step, time, sum.wall);
   if (log) {

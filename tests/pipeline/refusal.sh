@@ -1,10 +1,11 @@
-# Sourced by the pipeline tests: expect_refusal NAME PATTERN SCENE runs discretize on SCENE into
-# $W/bad and fails (through the caller's fail()) unless it exits non-zero, names PATTERN on
-# stderr and writes no 1.dat.
+# Sourced by the pipeline tests: expect_refusal NAME PATTERN SCENE [OPTION...] runs discretize on
+# SCENE (with the options) into $W/bad and fails (through the caller's fail()) unless it exits
+# non-zero, names PATTERN on stderr and writes no 1.dat.
 expect_refusal() {
+  name=$1; pattern=$2; scene=$3; shift 3
   rm -rf "$W/bad"
-  if "$B/discretize" "$3" -o "$W/bad" 2>"$W/err"; then fail "$1: accepted"; fi
-  grep -q "$2" "$W/err" || { cat "$W/err"; fail "$1: message lacks '$2'"; }
-  test ! -e "$W/bad/1.dat" || fail "$1: 1.dat written"
-  echo "refused ($1): $(head -1 "$W/err")"
+  if "$B/discretize" "$scene" -o "$W/bad" "$@" 2>"$W/err"; then fail "$name: accepted"; fi
+  grep -q "$pattern" "$W/err" || { cat "$W/err"; fail "$name: message lacks '$pattern'"; }
+  test ! -e "$W/bad/1.dat" || fail "$name: 1.dat written"
+  echo "refused ($name): $(head -1 "$W/err")"
 }

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/filesystem.hpp>
+#include <string>
+
 #include "sph/core/error.h"
 
 namespace {
@@ -64,4 +67,18 @@ TEST(Cli, HelpStopsParsing) {
   const std::string out = testing::internal::GetCapturedStdout();
   EXPECT_NE(out.find("usage: dlsph"), std::string::npos);
   EXPECT_NE(out.find("--steps N"), std::string::npos);
+}
+
+// A folder that is not there: the tool says what it was doing, the path and the reason, not
+// the library's text, and exits 1.
+TEST(Cli, FolderErrorsAreSaidPlainly) {
+  auto body = [](int, char**) -> int {
+    boost::filesystem::current_path("/nonexistent-geosph-folder");
+    return 0;
+  };
+  testing::internal::CaptureStderr();
+  const int rc = sph::cli::guarded_main("tool", body, 0, nullptr);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(rc, 1);
+  EXPECT_EQ(err, "tool: error: cannot work in the folder /nonexistent-geosph-folder: No such file or directory\n");
 }

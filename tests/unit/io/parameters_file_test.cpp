@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <string>
+#include <vector>
+
 #include "../test_support.h"
 
 namespace {
@@ -129,7 +133,7 @@ TEST(ParametersFile, ThreeDimensionalWaterRoundTrips) {
 TEST(ParametersFile, DefaultsForOmittedFieldsAndFortranNumbers) {
   sph::test::ScratchDir dir;
   const auto p = sph::io::read_parameters(
-      dir.write("2.dat", std::string(kWaterHead) + "1.7D-3 ETA viscosity [Pa s]\n"));
+      dir.write("2.dat", std::string(kWaterHead) + "1.7D-3 ETA viscosity [Pa s]\n1538 END\n"));
   EXPECT_DOUBLE_EQ(p.viscosity, 1.7e-3);
   EXPECT_DOUBLE_EQ(p.free_surface_beta, sph::Parameters{}.free_surface_beta);
   EXPECT_EQ(p.kernel, "bspline");
@@ -155,11 +159,37 @@ TEST(ParametersFile, BadLinesNameFileLineAndField) {
   EXPECT_INPUT_ERROR(read("1538 N\n1 NNB\n1000 RHO\n100 NSTEP\n1e-3 DT\n"), f, "field 'DX'",
                      "missing");
   // Bad values found by the physical checks.
-  EXPECT_INPUT_ERROR(read(head + "-1 ETA\n"), f, "ETA");
-  EXPECT_INPUT_ERROR(read(head + "'quintic' KERNEL\n"), f, "KERNEL", "unknown kernel");
+  EXPECT_INPUT_ERROR(read(head + "-1 ETA\n1538 END\n"), f, "ETA");
+  EXPECT_INPUT_ERROR(read(head + "'quintic' KERNEL\n1538 END\n"), f, "KERNEL", "unknown kernel");
   // Tracks and gauges.
   EXPECT_INPUT_ERROR(read(head + "2 NTRACK\n5 TRACK a\n"), f, "field 'TRACK'", "file ends");
-  EXPECT_INPUT_ERROR(read(head + "1 NTRACK\n5000 TRACK a\n"), f, "TRACK", "is not a particle");
+  EXPECT_INPUT_ERROR(read(head + "1 NTRACK\n5000 TRACK a\n1538 END\n"), f, "TRACK", "is not a particle");
   EXPECT_INPUT_ERROR(read(head + "0 NTRACK\n1 NGAUGE\n2 GAUGE g\n"), f + ":9", "field 'GAUGE'");
   EXPECT_INPUT_ERROR(read(head + "0 NTRACK\n0 NGAUGE\n1 RHO\n"), f + ":9", "unexpected line");
+}
+
+// A keyed 2.dat ends with "N END": a file cut short, with the tracks or gauges missing, is
+// refused instead of read without them.
+TEST(ParametersFile, TruncationIsDetectedByTheEndLine) {
+  sph::test::ScratchDir dir;
+  const std::string f = dir.file("2.dat");
+  sph::Parameters p = distinct(sph::Mode::Water);
+  sph::io::write_parameters(f, p, "test");
+  std::ifstream in(f);
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  in.close();
+  ASSERT_GT(lines.size(), 4u);
+  for (std::size_t keep : {lines.size() / 2, lines.size() - 2}) {
+    std::string text;
+    for (std::size_t k = 0; k < keep; ++k) text += lines[k] + "\n";
+    EXPECT_INPUT_ERROR(sph::io::read_parameters(dir.write("2.dat", text)), f, "field 'END'",
+                       "cut short");
+  }
+  const std::string head = kWaterHead;
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(dir.write("2.dat", head + "1537 END\n")), f + ":7",
+                     "field 'END'", "particle count");
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(dir.write("2.dat", head + "1538 END\n1 NTRACK\n")),
+                     f + ":8", "after END");
+  EXPECT_NO_THROW(sph::io::read_parameters(dir.write("2.dat", head + "1538 END\n# a comment\n")));
 }
