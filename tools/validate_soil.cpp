@@ -18,6 +18,7 @@
 #include "sph/analysis/bingham.h"
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
+#include "sph/geometry/lattice_spacing.h"
 #include "sph/io/atomic_file.h"
 #include "sph/io/column_table.h"
 #include "sph/io/parameters_file.h"
@@ -172,6 +173,14 @@ int yield_slump(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("profile_mean %d %.4f %.4f\n", n, 0.0, err);
   std::printf("asymmetry %.5g %.5g %.4f\n", front - xc, xc - left_front,
               std::abs((front - xc) - (xc - left_front)) / L_ref);
+  // Order of the deposit: the share of its particles whose nearest neighbour lies within
+  // 0.8-1.2 dx (a deposit of particle strings, 0.5 dx apart within a string, falls short).
+  const std::vector<double> nn = sph::geometry::nearest_neighbour_distances(f.x);
+  int regular = 0;
+  for (double d : nn)
+    if (d >= 0.8 * dx && d <= 1.2 * dx) ++regular;
+  const double share = nn.empty() ? 0.0 : static_cast<double>(regular) / nn.size();
+  std::printf("regular_spacing %.4f 0.95 %.4f\n", share, std::max(0.0, 0.95 - share) / 0.95);
   return verdict(std::max(err, std::abs(L - L_ref) / L_ref), bound);
 }
 

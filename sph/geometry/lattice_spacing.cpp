@@ -8,16 +8,16 @@
 
 namespace sph::geometry {
 
-SpacingEstimate lattice_spacing(const std::vector<Vec2>& x) {
+std::vector<double> nearest_neighbour_distances(const std::vector<Vec2>& x) {
   const std::size_t n = x.size();
-  if (n < 2) throw std::invalid_argument("a spacing needs at least two particles");
+  if (n < 2) return std::vector<double>(n, std::numeric_limits<double>::infinity());
   Vec2 lo = x[0], hi = x[0];
   for (const Vec2& p : x) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
   const double extent = std::max(hi.x - lo.x, hi.y - lo.y);
-  if (!(extent > 0)) throw std::invalid_argument("all particles lie at one point");
+  if (!(extent > 0)) return std::vector<double>(n, std::numeric_limits<double>::infinity());
   // Cells of about one spacing of a uniform fill of the box; rings are searched outward until
   // no nearer neighbour can lie beyond the ring.
   const double area = std::max((hi.x - lo.x) * (hi.y - lo.y), extent * extent / n);
@@ -55,6 +55,13 @@ SpacingEstimate lattice_spacing(const std::vector<Vec2>& x) {
     }
     nearest[k] = std::sqrt(best2);
   }
+  return nearest;
+}
+
+SpacingEstimate lattice_spacing(const std::vector<Vec2>& x) {
+  if (x.size() < 2) throw std::invalid_argument("a spacing needs at least two particles");
+  const std::vector<double> nearest = nearest_neighbour_distances(x);
+  const std::size_t n = x.size();
   std::vector<double> sorted;
   for (double d : nearest)
     if (std::isfinite(d)) sorted.push_back(d);

@@ -16,4 +16,9 @@ struct SpacingEstimate {
 // Needs at least two distinct points; throws std::invalid_argument otherwise.
 SpacingEstimate lattice_spacing(const std::vector<Vec2>& x);
 
+// The distance from each point to its nearest other point (infinity for a point alone, or for
+// all points when fewer than two); coincident points are skipped. Cells of the set's mean
+// spacing, searched in rings outward: about N log N for any distribution.
+std::vector<double> nearest_neighbour_distances(const std::vector<Vec2>& x);
+
 }  // namespace sph::geometry

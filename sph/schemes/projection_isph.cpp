@@ -234,7 +234,8 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   s.v.swap(vnew);
   s.rho = rho_star_;
   if (p_.shifting > 0)
-    physics::shift_particles(s, pairs_, rho_eff_, s.free_surface, p_.shifting, h_, dx_, dt);
+    physics::shift_particles(s, pairs_, rho_eff_, s.free_surface, p_.shifting, h_, dx_, dt,
+                             std::visit([&](const auto& k) { return k.W(dx_); }, kernel_));
   report.wall_corrections = physics::guard_wall_penetration(s, pairs_, dx_, 0.25 * dx_);
 }
 
