@@ -11,13 +11,7 @@ B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-book.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-expect_error() {
-  pattern=$1; shift
-  set +e; "$@" 2>"$W/err" >/dev/null; rc=$?; set -e
-  [ "$rc" != 0 ] || fail "'$*' exited 0, expected a refusal"
-  grep -q -- "$pattern" "$W/err" || fail "'$*': message lacks '$pattern': $(cat "$W/err")"
-  echo "refused: $(head -1 "$W/err")"
-}
+. "$(dirname "$0")/refusal.sh"
 
 mkdir -p "$W/book" "$W/own"
 awk 'BEGIN {
@@ -72,15 +66,15 @@ echo "book layouts: $frames snapshots; the toe at the end: speed, displacement $
 # Bad book files.
 mkdir -p "$W/bad"; cp "$W/book/1.dat" "$W/bad/"
 printf '1538 1 1000 1.7e-3 0 -9.8 600 5e-4 20\n' > "$W/bad/2.dat"
-expect_error "2.dat:1: field 'NSCREEN': the book's 2.dat holds 10 values" "$B/fc" -C "$W/bad"
+expect_failure "2.dat:1: field 'NSCREEN': the book's 2.dat holds 10 values" "$B/fc" -C "$W/bad"
 printf '1538 2 1800 10 0 -9.8 600 5e-4 20 100\n' > "$W/bad/2.dat"
-expect_error "field 'COHESION': mode 2 (Bingham soil) needs its yield stress" "$B/fc" -C "$W/bad"
+expect_failure "field 'COHESION': mode 2 (Bingham soil) needs its yield stress" "$B/fc" -C "$W/bad"
 printf '1538 3 1800 10 0 -9.8 600 5e-4 20 100\n' > "$W/bad/2.dat"
-expect_error "2.dat:1: field 'NNB': the book's 2.dat has mode 1 (water) or 2 (Bingham soil)" "$B/fc" -C "$W/bad"
+expect_failure "2.dat:1: field 'NNB': the book's 2.dat has mode 1 (water) or 2 (Bingham soil)" "$B/fc" -C "$W/bad"
 printf '1538 1 1000 1.7e-3 0 -9.8 600 5e-4 2o 100\n' > "$W/bad/2.dat"
-expect_error "2.dat:1: field 'NOUT': '2o' is not a number" "$B/fc" -C "$W/bad"
+expect_failure "2.dat:1: field 'NOUT': '2o' is not a number" "$B/fc" -C "$W/bad"
 printf '1538 1 1000 1.7e-3 0 -9.8 600 5e-4 20 100\n' > "$W/bad/2.dat"
 sed '801s/ 0 3$/ 0 7/' "$W/book/1.dat" > "$W/bad/1.dat"
-expect_error "1.dat:801: field 'pnbf'" "$B/fc" -C "$W/bad"
+expect_failure "1.dat:801: field 'pnbf'" "$B/fc" -C "$W/bad"
 [ ! -e "$W/bad/FC.DAT" ] || fail "FC.DAT written from bad book files"
 echo "the book's files run through the chain"

@@ -15,13 +15,6 @@ B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-stale.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-expect_error() {
-  pattern=$1; shift
-  set +e; "$@" 2>"$W/err" >/dev/null; rc=$?; set -e
-  [ "$rc" != 0 ] || fail "'$*' exited 0, expected a refusal"
-  grep -q -- "$pattern" "$W/err" || fail "'$*': message lacks '$pattern': $(cat "$W/err")"
-  echo "refused: $(head -1 "$W/err")"
-}
 . "$(dirname "$0")/refusal.sh"
 
 D=$W/run
@@ -33,15 +26,15 @@ cp "$D/1.dat" "$W/1.good"; cp "$D/2.dat" "$W/2.good"; cp "$D/FC.DAT" "$W/FC.good
 
 # fc fails on a bad 1.dat: the FC.DAT from before stays, and dlsph refuses it.
 echo "garbage" >> "$D/1.dat"
-expect_error "1.dat" "$B/fc" -C "$D"
+expect_failure "1.dat" "$B/fc" -C "$D"
 cmp -s "$D/FC.DAT" "$W/FC.good" || fail "a failed fc changed FC.DAT"
-expect_error "FC.DAT: field 'from': was made from another 1.dat" "$B/dlsph" -C "$D" -q --steps 2
+expect_failure "FC.DAT: field 'from': was made from another 1.dat" "$B/dlsph" -C "$D" -q --steps 2
 [ ! -e "$D/MOVE.MGF" ] || fail "MOVE.MGF written from a stale state"
 cp "$W/1.good" "$D/1.dat"
 
 # 2.dat edited after fc (the density, which set the masses): refused until fc runs again.
 sed 's/^1000 *RHO/1200 RHO/' "$W/2.good" > "$D/2.dat"
-expect_error "FC.DAT: field 'from': was made from another 2.dat" "$B/dlsph" -C "$D" -q --steps 2
+expect_failure "FC.DAT: field 'from': was made from another 2.dat" "$B/dlsph" -C "$D" -q --steps 2
 "$B/fc" -C "$D" 2>/dev/null
 "$B/dlsph" -C "$D" -q --steps 4 || fail "dlsph refused the state fc made from the edited 2.dat"
 # A restart goes on with an edited 2.dat (another output interval), not with another 1.dat.
@@ -54,16 +47,16 @@ mkdir -p "$W/other" "$W/mix"
 sed 's/^steps .*/steps 10/' "$S/data/dambreak/scene.txt" > "$W/other/scene.txt"
 "$B/discretize" "$W/other/scene.txt" -o "$W/other" 2>/dev/null
 cp "$W/1.good" "$W/mix/1.dat"; cp "$W/other/2.dat" "$W/mix/2.dat"
-expect_error "1.dat and 2.dat come from two different discretize runs" "$B/fc" -C "$W/mix"
+expect_failure "1.dat and 2.dat come from two different discretize runs" "$B/fc" -C "$W/mix"
 [ ! -e "$W/mix/FC.DAT" ] || fail "FC.DAT written from a mixed pair"
 
 # 2.dat cut to half its lines.
 n=$(wc -l < "$W/2.good")
 head -n $((n / 2)) "$W/2.good" > "$W/mix/2.dat"; cp "$W/1.good" "$W/mix/1.dat"
-expect_error "field 'END'.*cut short" "$B/fc" -C "$W/mix"
+expect_failure "field 'END'.*cut short" "$B/fc" -C "$W/mix"
 # cut just before its END line (the tracks and gauges all there, the marker missing)
 grep -v ' END ' "$W/2.good" > "$W/mix/2.dat"
-expect_error "field 'END'.*cut short" "$B/fc" -C "$W/mix"
+expect_failure "field 'END'.*cut short" "$B/fc" -C "$W/mix"
 
 # Contours.
 head="mode water
@@ -98,5 +91,5 @@ grep -q "raise the limit with --max-memory" "$W/err" || fail "no remedy named: $
 { echo "spacing 0.001"; echo "$head"; printf 'material 1 water\n 0 0\n 0.2 0\n 0.2 0.2\n 0 0.2\nend\n'; } > "$W/mid.txt"
 expect_refusal max-memory "more than the 0.01 GB given by --max-memory" "$W/mid.txt" --max-memory 0.01
 # A folder that is not there: said plainly, not in the library's words.
-expect_error "dlsph: error: cannot work in the folder $W/absent: No such file or directory" "$B/dlsph" -C "$W/absent"
+expect_failure "dlsph: error: cannot work in the folder $W/absent: No such file or directory" "$B/dlsph" -C "$W/absent"
 echo "stale, mixed, cut-short, overlapping and oversized inputs refused"
