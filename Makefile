@@ -6,7 +6,7 @@ JOBS    ?= 2
 CASE    ?= dambreak
 OUT     ?= out
 BIN      = $(BUILD)
-DEBS     = cmake g++ make libeigen3-dev libboost-filesystem-dev libgtest-dev gnuplot-nox libgdal-dev
+DEBS     = cmake g++ make libeigen3-dev libboost-filesystem-dev libgtest-dev gnuplot-nox libgdal-dev libhypre-dev
 export OMP_NUM_THREADS ?= 2
 export OMP_WAIT_POLICY ?= PASSIVE
 

@@ -17,9 +17,11 @@ RUNS=${SCALE_RUNS:-3}
 # case label | scene | dimension | spacing of the scene | its particle count at that spacing
 # (measured by a discretize at start) | DT at that spacing | steps per run | extra keys
 CASES="dambreak-isph:dambreak:2:0.005:5e-4:10:
+dambreak-isph-amg:dambreak:2:0.005:5e-4:10:ppe_solver=amg
 dambreak-wc:dambreak:2:0.005:5e-4:10:scheme=weakly-compressible
 column-collapse:column-collapse:2:0.005:4e-5:20:
 bingham-slump:slump-1:2:0.01:0.005:10:
+bingham-slump-amg:slump-1:2:0.01:0.005:10:ppe_solver=amg
 dambreak-3d:dambreak-3d:3:0.01:1e-3:5:"
 table="$OUT/scale.md.tmp"
 {

@@ -48,6 +48,9 @@ struct Parameters {
   double xsph = 0.0;                // chi of eq. 2.116 (0: off)
   double noslip_beta_max = 1.5;     // eq. 2.120
   double ppe_tolerance = 1.0e-6;    // relative residual of the pressure Poisson solve
+  // Pressure solver: "iccg", the book's incomplete-Cholesky CG, or "amg", CG preconditioned by
+  // hypre's BoomerAMG (iterations that do not grow with resolution; physics/pressure_solver_amg.h)
+  std::string ppe_solver = "iccg";
   // Source of the pressure Poisson equation: (div u*)/dt + alpha (rho0 - rho*)/(rho0 dt^2).
   // divergence 0 with alpha 1 is the book's density-invariant source (eq. 2.45); the default
   // mixes in the divergence-free source (Asai et al. 2012) for a smoother pressure.

@@ -118,6 +118,16 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
     }
   } serial_eigen(n < kParallelMinParticles);
 
+  if (amg_) {
+    const AmgStats a = amg_solver_.solve(K, b, x, tolerance, max_iterations);
+    st.iterations = a.iterations;
+    st.residual = a.residual;
+    st.converged = a.converged;
+    for (int i = 0; i < n; ++i)
+      if (row_[i] >= 0) p[i] = x[row_[i]];
+    extend_to_dry_walls(in, p);
+    return st;
+  }
   Solver& cg = solver_;
   cg.setTolerance(tolerance);
   cg.setMaxIterations(max_iterations);

@@ -20,10 +20,12 @@
 //    symmetric. Dry walls hold p = 0.
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
+#include <string>
 #include <vector>
 
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
+#include "sph/physics/pressure_solver_amg.h"
 
 namespace sph::physics {
 
@@ -51,6 +53,8 @@ using PoissonInput = PoissonInputOf<2>;
 
 class PressurePoisson {
  public:
+  // "iccg" (the book's, default) or "amg" (physics/pressure_solver_amg.h).
+  void set_solver(const std::string& name) { amg_ = name == "amg"; }
   // Solves for p (warm-started from its current values).
   template <int D>
   PoissonStats solve(const PoissonInputOf<D>& in, double tolerance, int max_iterations,
@@ -74,6 +78,8 @@ class PressurePoisson {
   Eigen::SparseMatrix<double> K_;
   Eigen::VectorXd b_, x_;
   Solver solver_;
+  bool amg_ = false;
+  AmgSolver amg_solver_;
 };
 
 }  // namespace sph::physics

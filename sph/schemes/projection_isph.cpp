@@ -40,6 +40,7 @@ ProjectionISPHOf<D>::ProjectionISPHOf(const Parameters& p, const kernels::Kernel
       g_(p.gravity<D>()),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
+  poisson_.set_solver(p.ppe_solver);
   if (p.mode == Mode::Bingham && p.wall_friction > 0)
     tan_delta_ = std::tan(p.wall_friction * 3.14159265358979323846 / 180.0);
 }
@@ -53,7 +54,9 @@ std::vector<std::string> ProjectionISPHOf<D>::terms() const {
       std::string("viscosity: ") + law_name_ +
           (tan_delta_ > 0 ? " (Morris 1997; Coulomb walls: no viscous wall pairs)"
                           : " (Morris 1997, no-slip walls 2.117-2.120)"),
-      std::string("pressure Poisson, Cleary-Monaghan Laplacian, ICCG (2.45-2.50), source ") +
+      std::string("pressure Poisson, Cleary-Monaghan Laplacian, ") +
+          (p_.ppe_solver == "amg" ? "CG with BoomerAMG (hypre)" : "ICCG") +
+          " (2.45-2.50), source " +
           (p_.ppe_divergence ? "div u*/dt + " + std::to_string(p_.ppe_alpha).substr(0, 5) +
                                    " x density error (Asai 2012)"
                              : "density error (2.45)"),

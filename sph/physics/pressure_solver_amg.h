@@ -1,0 +1,37 @@
+#pragma once
+// Algebraic multigrid for the pressure Poisson equation: conjugate gradients preconditioned by
+// one V-cycle of hypre's BoomerAMG (Henson and Yang 2002; Debian libhypre-dev), chosen with
+// `ppe_solver amg` (2.dat PPESOLVER). The book's incomplete-Cholesky CG needs more iterations
+// the finer the spacing (7.8, 14, 25 per step on the dam break at 1 cm, 5 mm, 2.5 mm; 298 at
+// 10^6 particles); multigrid needs about as many at any size, and pays a setup per solve.
+// hypre is built on MPI: the first solve initialises it for this one process (no mpirun
+// needed) and it is finalised at exit.
+#include <Eigen/Sparse>
+
+namespace sph::physics {
+
+struct AmgStats {
+  int iterations = 0;
+  double residual = 0.0;  // relative residual |b - K x| / |b|
+  bool converged = false;
+};
+
+class AmgSolver {
+ public:
+  AmgSolver() = default;
+  AmgSolver(const AmgSolver&) = delete;
+  AmgSolver& operator=(const AmgSolver&) = delete;
+  ~AmgSolver();
+  // Solves K x = b for a symmetric positive definite K (both triangles stored), x holding
+  // the warm start on entry.
+  AmgStats solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
+                 Eigen::VectorXd& x, double tolerance, int max_iterations);
+
+ private:
+  void release();
+  void* matrix_ = nullptr;  // HYPRE_IJMatrix
+  void* rhs_ = nullptr;     // HYPRE_IJVector
+  void* sol_ = nullptr;     // HYPRE_IJVector
+};
+
+}  // namespace sph::physics

@@ -1,0 +1,77 @@
+// CG with BoomerAMG on the five-point Laplacian with Dirichlet edges: the solution of the
+// incomplete-Cholesky CG within the tolerance, and iterations that do not grow with the size
+// (the incomplete-Cholesky CG's roughly double with each halving of the spacing).
+#include "sph/physics/pressure_solver_amg.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/IterativeLinearSolvers>
+#include <vector>
+
+namespace {
+
+Eigen::SparseMatrix<double> laplacian(int n) {
+  std::vector<Eigen::Triplet<double>> t;
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int i = y * n + x;
+      t.emplace_back(i, i, 4.0);
+      if (x > 0) t.emplace_back(i, i - 1, -1.0);
+      if (x < n - 1) t.emplace_back(i, i + 1, -1.0);
+      if (y > 0) t.emplace_back(i, i - n, -1.0);
+      if (y < n - 1) t.emplace_back(i, i + n, -1.0);
+    }
+  Eigen::SparseMatrix<double> K(n * n, n * n);
+  K.setFromTriplets(t.begin(), t.end());
+  return K;
+}
+
+int iccg_iterations(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::NaturalOrdering<int>>>
+      cg;
+  cg.setTolerance(1e-8);
+  cg.compute(K);
+  x = cg.solve(b);
+  return static_cast<int>(cg.iterations());
+}
+
+}  // namespace
+
+TEST(AmgSolver, MatchesIccgWithIterationsIndependentOfSize) {
+  sph::physics::AmgSolver amg;
+  std::vector<int> amg_it, ic_it;
+  for (int n : {40, 160}) {
+    const auto K = laplacian(n);
+    Eigen::VectorXd b = Eigen::VectorXd::Ones(n * n), x = Eigen::VectorXd::Zero(n * n), ref;
+    const auto st = amg.solve(K, b, x, 1e-8, 500);
+    ASSERT_TRUE(st.converged) << n;
+    EXPECT_LE(st.residual, 1e-8);
+    EXPECT_LE((K * x - b).norm() / b.norm(), 1e-8 * 1.01);
+    ic_it.push_back(iccg_iterations(K, b, ref));
+    EXPECT_LE((x - ref).norm() / ref.norm(), 1e-6) << n;
+    amg_it.push_back(st.iterations);
+  }
+  // 16 times the unknowns: multigrid within a few iterations of the small case, while the
+  // incomplete-Cholesky CG needs at least twice as many.
+  EXPECT_LE(amg_it[1], amg_it[0] + 4) << amg_it[0] << " -> " << amg_it[1];
+  EXPECT_GE(ic_it[1], 2 * ic_it[0]) << ic_it[0] << " -> " << ic_it[1];
+  EXPECT_LT(amg_it[1], ic_it[1] / 3);
+}
+
+TEST(AmgSolver, WarmStartAtTheSolutionTakesNoIteration) {
+  sph::physics::AmgSolver amg;
+  const auto K = laplacian(30);
+  Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(900, -1.0, 1.0), x = Eigen::VectorXd::Zero(900);
+  ASSERT_TRUE(amg.solve(K, b, x, 1e-10, 200).converged);
+  const auto again = amg.solve(K, b, x, 1e-6, 200);
+  EXPECT_TRUE(again.converged);
+  EXPECT_LE(again.iterations, 1);
+}
+
+TEST(AmgSolver, EmptySystemIsSolved) {
+  sph::physics::AmgSolver amg;
+  Eigen::SparseMatrix<double> K(0, 0);
+  Eigen::VectorXd b(0), x(0);
+  EXPECT_TRUE(amg.solve(K, b, x, 1e-6, 10).converged);
+}
