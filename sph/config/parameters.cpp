@@ -62,6 +62,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Integer, kEP, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
        FieldKind::Real, kHydro, false, REAL(free_surface_beta)},
+      {"FSDIVR", "free_surface_divr", "-", "also free where the position divergence div r is below this (Lee et al. 2008), 0 = density alone",
+       FieldKind::Real, kHydro, false, REAL(free_surface_divr)},
       {"XSPH", "xsph", "-", "XSPH factor chi (eq. 2.116), 0 = off", FieldKind::Real, kHydro,
        false, REAL(xsph)},
       {"BETAMAX", "noslip_beta_max", "-", "no-slip wall factor cap (eq. 2.120)",
@@ -181,6 +183,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
        "unknown kernel '" + p.kernel + "' (known: " + kernels::kernel_names() + ")");
   if (is_hydrodynamic(p.mode)) {
     need(p.free_surface_beta > 0 && p.free_surface_beta < 1, "BETA", "must lie in (0, 1)");
+    need(p.free_surface_divr >= 0 && p.free_surface_divr < p.dimension, "FSDIVR",
+         "must lie in [0, NDIM) (div r is NDIM inside the fluid)");
     need(p.xsph >= 0 && p.xsph <= 1, "XSPH", "must lie in [0, 1]");
     need(p.noslip_beta_max >= 1, "BETAMAX", "must be at least 1");
     need(p.ppe_tolerance > 0 && p.ppe_tolerance < 1, "PPETOL", "must lie in (0, 1)");

@@ -45,6 +45,9 @@ struct Parameters {
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115
+  // Also free where div r < this (Lee et al. 2008; D inside, about D/2 on the surface); 0: the
+  // book's density criterion alone (physics/free_surface.h)
+  double free_surface_divr = 0.0;
   double xsph = 0.0;                // chi of eq. 2.116 (0: off)
   double noslip_beta_max = 1.5;     // eq. 2.120
   double ppe_tolerance = 1.0e-6;    // relative residual of the pressure Poisson solve

@@ -3,10 +3,25 @@
 // (0.8 <= beta <= 0.98) lies on the free surface and gets the Dirichlet condition p = 0.
 #include <vector>
 
+#include "sph/neighbors/pair_list.h"
+#include "sph/particles/particle_set.h"
+
 namespace sph::physics {
 
 // Returns the number of flagged particles.
 int flag_free_surface(const std::vector<double>& rho, double rho0, double beta,
                       std::vector<char>& flag);
+
+// The geometric criterion of Lee et al. (2008), J. Comput. Phys. 227: the divergence of the
+// position, div r_i = sum_j V_j (x_j - x_i).grad_i W_ij with V_j = m_j / rho0, is D inside the
+// fluid and falls to about half of it on the surface, however the surface rows are packed; a
+// material particle with div r_i < `limit` is flagged as well (added to `flag`). The density
+// criterion alone lets the surface of a tank at rest settle into rows packed up to the
+// threshold, where the flags flicker from step to step and with them the Dirichlet rows of
+// the pressure solve (the whole column's pressure jumps). Returns the number flagged in all.
+template <int D>
+int flag_free_surface_divergence(const ParticleSetOf<D>& s,
+                                 const neighbors::PairListOf<Vec<D>>& pairs, double rho0,
+                                 double limit, std::vector<char>& flag);
 
 }  // namespace sph::physics

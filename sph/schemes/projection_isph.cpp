@@ -163,6 +163,8 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
     rho_star_ = rho_n_;
   }
   physics::flag_free_surface(rho_star_, rho0, p_.free_surface_beta, s.free_surface);
+  if (p_.free_surface_divr > 0)
+    physics::flag_free_surface_divergence(s, pairs_, rho0, p_.free_surface_divr, s.free_surface);
   rho_eff_ = rho_star_;
   for (int i = 0; i < n; ++i)
     if (s.is_boundary(i)) {

@@ -3,6 +3,10 @@
 
 #include <gtest/gtest.h>
 
+#include "../test_support.h"
+#include "sph/kernels/kernels.h"
+#include "sph/neighbors/cell_search.h"
+
 TEST(FreeSurface, FlagsBelowBetaRho0) {
   std::vector<char> flag;
   const std::vector<double> rho{1000.0, 899.9, 900.0, 950.0, 500.0, 1020.0};
@@ -12,4 +16,36 @@ TEST(FreeSurface, FlagsBelowBetaRho0) {
   EXPECT_EQ(flag, (std::vector<char>{0, 1, 1, 1, 1, 0}));
   EXPECT_EQ(sph::physics::flag_free_surface({}, 1000.0, 0.9, flag), 0);
   EXPECT_TRUE(flag.empty());
+}
+
+// The position divergence of Lee et al. (2008) on a block of 20 x 12 particles: NDIM inside,
+// the top row below 1.5 however tightly it is packed against the row beneath (the density
+// criterion can be fooled by that packing; the geometric one is not).
+TEST(FreeSurface, PositionDivergenceFlagsTheTopRowEvenWhenPacked) {
+  const double dx = 0.005, rho0 = 1000.0;
+  sph::kernels::Kernel2 kernel;
+  ASSERT_TRUE(sph::kernels::make_kernel("bspline", 1.2 * dx, kernel));
+  for (double squeeze : {1.0, 0.75}) {
+    const int nx = 20, ny = 12;
+    sph::ParticleSet s;
+    s.resize_geometry(nx * ny);
+    auto lat = sph::test::square_lattice(nx, ny, dx);
+    for (int k = 0; k < nx * ny; ++k) {
+      s.x[k] = lat[k];
+      if (k / nx == ny - 1) s.x[k].y -= (1.0 - squeeze) * dx;  // the top row pushed down
+      s.pmat[k] = 1;
+    }
+    s.m.assign(nx * ny, rho0 * dx * dx);
+    sph::neighbors::NeighborRows rows;
+    sph::neighbors::cell_search(s.x, sph::kernels::support_of(kernel), rows);
+    sph::neighbors::PairList pairs;
+    sph::neighbors::build_pairs(s.x, rows, kernel, pairs);
+    std::vector<char> flag(nx * ny, 0);
+    sph::physics::flag_free_surface_divergence(s, pairs, rho0, 1.5, flag);
+    for (int i = 3; i < nx - 3; ++i) {
+      EXPECT_TRUE(flag[(ny - 1) * nx + i]) << "top row, squeeze " << squeeze;
+      EXPECT_FALSE(flag[(ny - 3) * nx + i]) << "third row, squeeze " << squeeze;
+      EXPECT_FALSE(flag[(ny / 2) * nx + i]) << "interior, squeeze " << squeeze;
+    }
+  }
 }
