@@ -4,7 +4,7 @@
 # N ~ dx^-2 in 2D, dx^-3 in 3D, the step follows dx) and run for a few steps from its initial
 # state; the rows give particles, steps and sub-steps, wall time (median of SCALE_RUNS runs,
 # 3 by default, one run of a fifth of the steps for the 10^6 points; SCALE_CASES selects cases), particle-steps/s over the sub-steps, pressure
-# iterations per step, peak memory per particle and the threads used. OUT/scale.md holds the
+# iterations and wall time per step, peak memory per particle and the threads used. OUT/scale.md holds the
 # table, OUT/scale.png the time per particle-step against N on log-log axes.
 set -eu
 B=$(cd "$1" && pwd); OUT=$2
@@ -27,8 +27,8 @@ table="$OUT/scale.md.tmp"
 {
   echo "# geosph bench-scale, $(date -u +%Y-%m-%d), $(nproc) cores, $OMP_NUM_THREADS threads: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"
   echo
-  echo "| case | D | spacing [m] | particles | steps | sub-steps | wall [s] | particle-steps/s | s per particle-step | PPE it/step | peak memory per particle [bytes] |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
+  echo "| case | D | spacing [m] | particles | steps | sub-steps | wall [s] | particle-steps/s | s per particle-step | PPE it/step | PPE ms/step | peak memory per particle [bytes] |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|---|"
 } > "$table"
 : > "$OUT/scale.dat.tmp"
 echo "$CASES" | while IFS=: read -r label scene dim dx0 dt0 steps extra; do
@@ -71,10 +71,11 @@ echo "$CASES" | while IFS=: read -r label scene dim dx0 dt0 steps extra; do
       steps=$n output_every=$n screen_every=$n checkpoint_minutes=0 $extra $wkey
     sub=$(summary_field "$d" sub-steps)
     mib=$(grep '^summary:' "$d/dlsph.log" | sed 's|.*peak memory \([0-9.]*\) MiB.*|\1|')
+    pms=$(grep '^summary:' "$d/dlsph.log" | sed -n 's|.*pressure solve ms/step \([0-9.e+-]*\) .*|\1|p')
     awk -v l="$label" -v D="$dim" -v dx="$dx" -v np="$NP" -v n="$n" -v nsub="$sub" -v w="$W" \
-        -v its="$ITS" -v mib="$mib" 'BEGIN{
+        -v its="$ITS" -v pms="${pms:-0}" -v mib="$mib" 'BEGIN{
       ps = np * nsub; rate = (w > 0) ? ps / w : 0;
-      printf "| %s | %s | %s | %d | %d | %d | %.3f | %.3g | %.3g | %s | %.0f |\n", l, D, dx, np, n, nsub, w, rate, (ps > 0) ? w / ps : 0, its, mib * 1048576 / np
+      printf "| %s | %s | %s | %d | %d | %d | %.3f | %.3g | %.3g | %s | %s | %.0f |\n", l, D, dx, np, n, nsub, w, rate, (ps > 0) ? w / ps : 0, its, pms, mib * 1048576 / np
     }' >> "$table"
     echo "$label $NP $W $sub" >> "$OUT/scale.dat.tmp"
     tail -1 "$table"

@@ -305,6 +305,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     ++sum.checkpoints;
   };
   long solver_its = 0, solver_calls = 0, last_nsub = 1;
+  double solver_time = 0.0;
   double particle_steps = 0.0;
   std::vector<char> gone;
   std::string stop_note;
@@ -348,6 +349,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
           force_time += h;
         }
         solver_its += rep.solver_iterations;
+        solver_time += rep.solver_seconds;
         ++solver_calls;
         sum.wall_corrections += rep.wall_corrections;
         sum.implicit_steps += rep.implicit_iterations > 0;
@@ -457,6 +459,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   sum.simulated = time - start.time;
   sum.particle_steps_per_second = sum.wall > 0 ? particle_steps / sum.wall : 0.0;
   sum.mean_solver_iterations = solver_calls ? double(solver_its) / solver_calls : 0.0;
+  sum.mean_solver_seconds = solver_calls ? solver_time / solver_calls : 0.0;
   sum.front = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i)
     if (!s.is_boundary(i)) sum.front = std::max(sum.front, s.x[i].x);
@@ -474,10 +477,11 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     std::snprintf(line, sizeof line,
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
-                  "solver iterations/step %.1f  implicit viscous steps %ld  wall corrections %ld  "
+                  "solver iterations/step %.1f  pressure solve ms/step %.3g  implicit viscous steps %ld  wall corrections %ld  "
                   "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d  checkpoints %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
-                  sum.max_velocity, sum.front, sum.mean_solver_iterations, sum.implicit_steps,
+                  sum.max_velocity, sum.front, sum.mean_solver_iterations,
+                  1e3 * sum.mean_solver_seconds, sum.implicit_steps,
                   sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
                   sum.warnings, sum.checkpoints);
     *log << line;

@@ -37,6 +37,7 @@ struct RunSummary {
   double max_velocity = 0.0;    // over the run, material particles [m/s]
   double front = 0.0;           // largest x of a material particle at the end [m]
   double mean_solver_iterations = 0.0;
+  double mean_solver_seconds = 0.0;  // wall time of a pressure solve, mean over the steps
   long implicit_steps = 0;
   // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
   // step is sub-stepped, and its rest split again, whenever the bound falls below it.

@@ -1,5 +1,7 @@
 #include "sph/schemes/projection_isph.h"
 
+#include <chrono>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -178,7 +180,10 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   else div_.clear();
   physics::PoissonInputOf<D> pin{s, pairs_, rho_eff_, s.free_surface, div_, p_.ppe_alpha,
                                  rho0, g_, dt, h_};
+  const auto solve_start = std::chrono::steady_clock::now();
   physics::PoissonStats ps = poisson_.solve(pin, p_.ppe_tolerance, max_it, s.p);
+  report.solver_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   report.solver_iterations = ps.iterations;
   report.solver_residual = ps.residual;
   if (!ps.converged && !(ps.residual < 1e-3)) {

@@ -15,6 +15,7 @@ namespace sph::schemes {
 struct StepReport {
   int solver_iterations = 0;     // pressure Poisson (water) or implicit viscosity iterations
   double solver_residual = 0.0;  // relative residual of the last solve
+  double solver_seconds = 0.0;   // wall time of the pressure solve (assembly, setup, iterations)
   int implicit_iterations = 0;   // implicit viscous solve, when used
   int free_surface = 0;          // particles with the Dirichlet condition
   int wall_corrections = 0;      // particles put back by the wall guard
