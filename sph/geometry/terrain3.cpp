@@ -7,6 +7,7 @@
 
 #include "sph/core/error.h"
 #include "sph/geometry/discretize.h"
+#include "sph/geometry/polygon.h"
 
 namespace sph::geometry {
 
@@ -30,6 +31,7 @@ double release_depth(const Terrain3Spec& t, double x, double y, double zg) {
     const double d = sample(t.thickness, x, y);
     return std::isfinite(d) ? d : 0.0;
   }
+  if (!t.polygon.empty()) return contains(t.polygon, {x, y}) ? t.polygon_depth : 0.0;
   return 0.0;
 }
 
@@ -102,8 +104,21 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
                                  map_point(x0 + (a + 0.5) * dx, y0 + (b + 0.5) * dx));
         }
     }
-  // The input volume, on the rasters' own cells inside the region.
+  // The input volume: a polygon's area times its depth (the polygon must lie inside the
+  // region and on the ground), or the rasters' own cells inside the region.
   g.release_volume = 0.0;
+  if (!t.polygon.empty()) {
+    for (const Vec2& q : t.polygon) {
+      const bool in_region = q.x >= x0 && q.x <= x0 + g.cols * dx && q.y >= y0 && q.y <= y0 + g.rows * dx;
+      if (!in_region || !std::isfinite(sample(dem, q.x, q.y)))
+        throw InputError({scene_path, t.release_line, "polygon"},
+                         "the release polygon reaches outside the " +
+                             std::string(in_region ? "ground raster's data" : "region of interest") +
+                             " at " + map_point(q.x, q.y));
+    }
+    g.release_volume = std::abs(signed_area(t.polygon)) * t.polygon_depth;
+  }
+  if (t.polygon.empty()) {
   const double cell_area = std::abs(dem.cell_x * dem.cell_y);
   for (int r = 0; r < dem.rows; ++r)
     for (int c = 0; c < dem.cols; ++c) {
@@ -113,6 +128,7 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
       if (!std::isfinite(zg)) continue;
       g.release_volume += std::max(0.0, release_depth(t, X, Y, zg)) * cell_area;
     }
+  }
 
   Discretization3 out;
   ParticleSet3& s = out.particles;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "sph/config/parameters.h"
+#include "sph/core/vec2.h"
 #include "sph/geometry/raster.h"
 
 namespace sph::geometry {
@@ -22,6 +23,8 @@ struct Terrain3Spec {
   Raster ground;              // the pre-failure surface
   Raster slip;                // sliding surface (cols == 0: none)
   Raster thickness;           // release thickness [m] (cols == 0: none)
+  std::vector<Vec2> polygon;  // or a release zone in map coordinates (empty: none) ...
+  double polygon_depth = 0.0; // ... this deep [m] (vertical) under the ground
   bool has_crop = false;
   double crop[4] = {0, 0, 0, 0};  // region of interest: x0 y0 x1 y1 in map coordinates
   int release_id = 1;

@@ -1,5 +1,6 @@
 #include "sph/io/scene_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -8,6 +9,7 @@
 
 #include <boost/filesystem.hpp>
 
+#include "sph/geometry/polygon.h"
 #include "sph/geometry/raster.h"
 #include "sph/geometry/terrain.h"
 #include "sph/io/raster_file.h"
@@ -55,6 +57,9 @@ Scene parse(const RecordFile& file) {
   int gravity_components = 0, gravity_line = 0;
   Section section;
   struct RasterRelease { int id; std::string name, path; int line; bool thickness; };
+  // release ID NAME polygon depth D: a zone drawn in map coordinates, D metres deep.
+  struct PolygonRelease { int id; std::string name; int line; std::vector<Vec2> polygon; double depth; };
+  std::vector<PolygonRelease> polygon_releases;
   std::string terrain_raster;   // the ground raster (the profile is built once the dimension is known)
   bool have_crop = false;
   double crop[4] = {0, 0, 0, 0};
@@ -252,9 +257,16 @@ Scene parse(const RecordFile& file) {
       if (id < 1) file.fail(r, "release id", "must be a positive integer (0 is the boundary)");
       rel.id = static_cast<int>(id);
       std::string raster;
-      bool thickness = false;
+      bool thickness = false, polygon = false;
+      double depth = 0.0;
       for (std::size_t q = 2; q < r.tokens.size(); ++q) {
-        if (r.tokens[q] == "raster" || r.tokens[q] == "thickness") {
+        if (r.tokens[q] == "polygon") {
+          polygon = true;
+        } else if (r.tokens[q] == "depth") {
+          if (q + 1 >= r.tokens.size()) file.fail(r, "depth", "needs the release depth [m]");
+          depth = file.number(r, ++q, "depth");
+          if (!(depth > 0)) file.fail(r, "depth", "must be positive [m]");
+        } else if (r.tokens[q] == "raster" || r.tokens[q] == "thickness") {
           if (!raster.empty()) file.fail(r, r.tokens[q], "give one of 'raster FILE' and 'thickness FILE'");
           thickness = r.tokens[q] == "thickness";
           if (q + 1 >= r.tokens.size()) file.fail(r, r.tokens[q], "needs a file");
@@ -264,7 +276,23 @@ Scene parse(const RecordFile& file) {
         }
       }
       if (!sc.has_terrain) file.fail(r, "release", "needs a terrain given before it");
-      if (raster.empty()) {
+      if (polygon) {
+        if (!raster.empty()) file.fail(r, "polygon", "give one of 'polygon', 'raster FILE' and 'thickness FILE'");
+        if (!(depth > 0)) file.fail(r, "polygon", "needs its depth: 'release ID NAME polygon depth D'");
+        if (terrain_raster.empty())
+          file.fail(r, "polygon", "a release polygon is drawn in map coordinates and needs a terrain read from a raster");
+        PolygonRelease pr{rel.id, rel.name, r.line, {}, depth};
+        read_points("release " + std::to_string(id) + " polygon", pr.polygon);
+        if (pr.polygon.size() > 3 &&
+            norm(pr.polygon.back() - pr.polygon.front()) <= 1e-9 * (1.0 + norm(pr.polygon.front())))
+          pr.polygon.pop_back();
+        if (pr.polygon.size() < 3) file.fail(r, "polygon", "needs at least three points 'X Y'");
+        const auto cross = geometry::first_self_crossing(pr.polygon);
+        if (cross.first >= 0)
+          file.fail(r, "polygon", "crosses itself (edges " + std::to_string(cross.first + 1) + " and " +
+                                      std::to_string(cross.second + 1) + ")");
+        polygon_releases.push_back(pr);
+      } else if (raster.empty()) {
         read_points("release " + std::to_string(id), rel.surface);
         sc.releases.push_back(rel);
       } else {
@@ -334,6 +362,59 @@ Scene parse(const RecordFile& file) {
       geometry::check_profile(t.profile, file.path(), t.line, "terrain " + t.name);
     }
   }
+  for (const PolygonRelease& pr : polygon_releases) {
+    if (sc.has_terrain3) {
+      geometry::Terrain3Spec& t3 = sc.terrain3;
+      if (t3.release_line)
+        throw InputError({file.path(), pr.line, "release"},
+                         "a 3D terrain takes one release in this version (that of line " +
+                             std::to_string(t3.release_line) + ")");
+      t3.polygon = pr.polygon;
+      t3.polygon_depth = pr.depth;
+      t3.release_id = pr.id;
+      t3.release_name = pr.name;
+      t3.release_line = pr.line;
+      continue;
+    }
+    // 2D: the section line through the polygon; the sliding surface lies `depth` below the
+    // profile where the line is inside it, with a scarp (a step within 1e-6 of the sampling
+    // interval) where the line crosses the polygon's edges.
+    const Vec2 dir = section.to - section.from;
+    const double length = norm(dir);
+    std::vector<double> along;
+    for (double d = 0.0; d < length; d += section.every) along.push_back(d);
+    along.push_back(length);
+    const double eps = 1e-6 * section.every;
+    for (std::size_t e = 0; e < pr.polygon.size(); ++e) {
+      const Vec2 a = pr.polygon[e], b = pr.polygon[(e + 1) % pr.polygon.size()];
+      const Vec2 ab = b - a;
+      const double den = dir.x * ab.y - dir.y * ab.x;
+      if (std::abs(den) < 1e-300) continue;  // an edge along the line
+      const Vec2 fa = a - section.from;
+      const double t = (fa.x * ab.y - fa.y * ab.x) / den, u = (fa.x * dir.y - fa.y * dir.x) / den;
+      if (t <= 0.0 || t >= 1.0 || u < 0.0 || u > 1.0) continue;
+      along.push_back(t * length - eps);
+      along.push_back(t * length + eps);
+    }
+    std::sort(along.begin(), along.end());
+    std::vector<Vec2> samples;
+    bool any = false;
+    for (double d : along) {
+      const Vec2 at = section.from + dir * (length > 0 ? d / length : 0.0);
+      const double station = d + section.station;
+      const bool inside = geometry::contains(pr.polygon, at);
+      any = any || inside;
+      samples.push_back({station, geometry::profile_elevation(sc.terrain.profile, station) -
+                                      (inside ? pr.depth : 0.0)});
+    }
+    if (!any)
+      throw InputError({file.path(), pr.line, "polygon"},
+                       "the release polygon does not meet the section line");
+    const double tol = 1e-3 * std::max(p.spacing, 1e-6);
+    for (const geometry::ReleaseSpec& rel : geometry::releases_below(
+             sc.terrain.profile, samples, tol, pr.id, pr.name, pr.line, file.path()))
+      sc.releases.push_back(rel);
+  }
   for (const RasterRelease& rr : raster_releases) {
     const geometry::Raster rast = read_raster(rr.path);
     if (sc.has_terrain3) {
@@ -363,7 +444,8 @@ Scene parse(const RecordFile& file) {
   if (sc.has_terrain3 && !sc.terrain3.release_line)
     throw InputError({file.path(), sc.terrain3.line, "release"},
                      "a 3D terrain needs its release: 'release ID NAME raster FILE' (sliding "
-                     "surface) or 'release ID NAME thickness FILE'");
+                     "surface), 'release ID NAME thickness FILE' or 'release ID NAME polygon "
+                     "depth D' with its map points");
   if (sc.has_terrain && !sc.has_terrain3 && p.dimension == 3)
     throw InputError({file.path(), sc.terrain.line, "terrain"},
                      "a 3D terrain comes from an elevation raster: 'terrain NAME raster FILE'");
