@@ -1,4 +1,5 @@
 // discretize: scene file -> 1.dat (particles) and 2.dat (parameters), book 3.2.2 "Discretize".
+#include <algorithm>
 #include <boost/filesystem.hpp>
 #include <cmath>
 #include <cstdio>
@@ -113,16 +114,29 @@ int body(int argc, char** argv) {
                                                       scene.path, grid);
     report(scene, d, out, prov, from);
     const double dx = d.params.spacing;
-    const double got = d.material_counts.front().second * dx * dx * dx;
-    const double input = grid.release_volume;
-    char line[256];
-    std::snprintf(line, sizeof line,
-                  "  release %d: %.6g m3 in the rasters, %.6g m3 discretised (N dx^3), %+.2f %%\n",
-                  scene.terrain3.release_id, input, got, input > 0 ? 100.0 * (got - input) / input : 0.0);
-    std::cerr << line;
-    if (input > 0 && std::abs(got - input) > 0.02 * input)
-      std::cerr << "discretize: warning: the release is discretised more than 2 % off its volume; a "
-                   "finer spacing follows it closer\n";
+    // Each release: the volume of its input against N dx^3 (releases sharing an id are
+    // reported together).
+    std::vector<int> done;
+    for (std::size_t q = 0; q < scene.terrain3.releases.size(); ++q) {
+      const int id = scene.terrain3.releases[q].id;
+      if (std::find(done.begin(), done.end(), id) != done.end()) continue;
+      done.push_back(id);
+      double input = 0.0;
+      for (std::size_t r = 0; r < scene.terrain3.releases.size(); ++r)
+        if (scene.terrain3.releases[r].id == id) input += grid.release_volumes[r];
+      int count = 0;
+      for (const auto& mc : d.material_counts)
+        if (mc.first == id) count = mc.second;
+      const double got = count * dx * dx * dx;
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "  release %d: %.6g m3 in the input, %.6g m3 discretised (N dx^3), %+.2f %%\n",
+                    id, input, got, input > 0 ? 100.0 * (got - input) / input : 0.0);
+      std::cerr << line;
+      if (input > 0 && std::abs(got - input) > 0.02 * input)
+        std::cerr << "discretize: warning: release " << id
+                  << " is discretised more than 2 % off its volume; a finer spacing follows it closer\n";
+    }
     sph::io::write_raster(out + "/BED.tif", sph::geometry::grid_raster(grid, grid.bed, "BED.tif"));
     sph::io::write_raster(out + "/SURFACE.tif",
                           sph::geometry::grid_raster(grid, grid.surface, "SURFACE.tif"));

@@ -20,18 +20,18 @@ std::string map_point(double x, double y) {
   return os.str();
 }
 
-// The release thickness at map (x, y): ground minus the sliding surface, or the thickness
-// raster; 0 where neither holds data (no release there), NaN where the ground has none.
-double release_depth(const Terrain3Spec& t, double x, double y, double zg) {
-  if (t.slip.cols > 0) {
-    const double zs = sample(t.slip, x, y);
+// The depth of release `r` at map (x, y): ground minus its sliding surface, its thickness
+// raster, or its polygon's depth; 0 where it holds no data (no release there).
+double release_depth(const Release3& r, double x, double y, double zg) {
+  if (r.slip.cols > 0) {
+    const double zs = sample(r.slip, x, y);
     return std::isfinite(zs) ? zg - zs : 0.0;
   }
-  if (t.thickness.cols > 0) {
-    const double d = sample(t.thickness, x, y);
+  if (r.thickness.cols > 0) {
+    const double d = sample(r.thickness, x, y);
     return std::isfinite(d) ? d : 0.0;
   }
-  if (!t.polygon.empty()) return contains(t.polygon, {x, y}) ? t.polygon_depth : 0.0;
+  if (!r.polygon.empty()) return contains(r.polygon, {x, y}) ? r.depth : 0.0;
   return 0.0;
 }
 
@@ -72,19 +72,30 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
   g.surface = g.bed;
   const double tol = 1e-6 * (1.0 + dx);
   std::vector<double> depth(cells, 0.0);
+  std::vector<int> owner(cells, -1);  // the release of each column (index into t.releases)
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.cols; ++i) {
       const double X = x0 + (i + 0.5) * dx, Y = y0 + (j + 0.5) * dx;
       const double zg = sample(dem, X, Y);
       if (!std::isfinite(zg)) continue;
-      double d = release_depth(t, X, Y, zg);
-      if (d < -tol)
-        throw InputError({t.slip.cols ? t.slip.path : t.thickness.path, 0, "release"},
-                         (t.slip.cols ? "the sliding surface lies above the terrain at "
-                                      : "the release thickness is negative at ") +
-                             map_point(X, Y));
-      d = std::max(0.0, d);
       const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
+      double d = 0.0;
+      for (std::size_t q = 0; q < t.releases.size(); ++q) {
+        const Release3& r = t.releases[q];
+        const double dq = release_depth(r, X, Y, zg);
+        if (dq < -tol)
+          throw InputError({r.slip.cols ? r.slip.path : r.thickness.path, 0, "release"},
+                           (r.slip.cols ? "the sliding surface lies above the terrain at "
+                                        : "the release thickness is negative at ") +
+                               map_point(X, Y));
+        if (!(dq > tol)) continue;
+        if (owner[c] >= 0)
+          throw InputError({scene_path, r.line, "release"},
+                           "overlaps the release of line " + std::to_string(t.releases[owner[c]].line) +
+                               " at " + map_point(X, Y) + " (releases must not overlap)");
+        owner[c] = static_cast<int>(q);
+        d = dq;
+      }
       g.surface[c] = zg;
       g.bed[c] = zg - d;
       depth[c] = d;
@@ -104,35 +115,37 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
                                  map_point(x0 + (a + 0.5) * dx, y0 + (b + 0.5) * dx));
         }
     }
-  // The input volume: a polygon's area times its depth (the polygon must lie inside the
-  // region and on the ground), or the rasters' own cells inside the region.
-  g.release_volume = 0.0;
-  if (!t.polygon.empty()) {
-    for (const Vec2& q : t.polygon) {
-      const bool in_region = q.x >= x0 && q.x <= x0 + g.cols * dx && q.y >= y0 && q.y <= y0 + g.rows * dx;
-      if (!in_region || !std::isfinite(sample(dem, q.x, q.y)))
-        throw InputError({scene_path, t.release_line, "polygon"},
-                         "the release polygon reaches outside the " +
-                             std::string(in_region ? "ground raster's data" : "region of interest") +
-                             " at " + map_point(q.x, q.y));
-    }
-    g.release_volume = std::abs(signed_area(t.polygon)) * t.polygon_depth;
-  }
-  if (t.polygon.empty()) {
+  // The input volume of each release: a polygon's area times its depth (the polygon must lie
+  // inside the region and on the ground), or the rasters' own cells inside the region.
+  g.release_volumes.assign(t.releases.size(), 0.0);
   const double cell_area = std::abs(dem.cell_x * dem.cell_y);
-  for (int r = 0; r < dem.rows; ++r)
-    for (int c = 0; c < dem.cols; ++c) {
-      const double X = dem.centre_x(c), Y = dem.centre_y(r);
-      if (X < x0 || X >= x0 + g.cols * dx || Y < y0 || Y >= y0 + g.rows * dx) continue;
-      const double zg = dem.value(c, r);
-      if (!std::isfinite(zg)) continue;
-      g.release_volume += std::max(0.0, release_depth(t, X, Y, zg)) * cell_area;
+  for (std::size_t q = 0; q < t.releases.size(); ++q) {
+    const Release3& r = t.releases[q];
+    if (!r.polygon.empty()) {
+      for (const Vec2& p : r.polygon) {
+        const bool in_region = p.x >= x0 && p.x <= x0 + g.cols * dx && p.y >= y0 && p.y <= y0 + g.rows * dx;
+        if (!in_region || !std::isfinite(sample(dem, p.x, p.y)))
+          throw InputError({scene_path, r.line, "polygon"},
+                           "the release polygon reaches outside the " +
+                               std::string(in_region ? "ground raster's data" : "region of interest") +
+                               " at " + map_point(p.x, p.y));
+      }
+      g.release_volumes[q] = std::abs(signed_area(r.polygon)) * r.depth;
+      continue;
     }
+    for (int row = 0; row < dem.rows; ++row)
+      for (int col = 0; col < dem.cols; ++col) {
+        const double X = dem.centre_x(col), Y = dem.centre_y(row);
+        if (X < x0 || X >= x0 + g.cols * dx || Y < y0 || Y >= y0 + g.rows * dx) continue;
+        const double zg = dem.value(col, row);
+        if (!std::isfinite(zg)) continue;
+        g.release_volumes[q] += std::max(0.0, release_depth(r, X, Y, zg)) * cell_area;
+      }
   }
 
   Discretization3 out;
   ParticleSet3& s = out.particles;
-  struct Item { Vec3 x, normal; int layer; };
+  struct Item { Vec3 x, normal; int layer; int id = 0; };
   std::vector<Item> material, wall;
   // The bed at column (i, j), NaN outside the grid or the ground raster.
   auto bed_at = [&](int i, int j) {
@@ -160,10 +173,11 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
       const double xl = (i + 0.5) * dx, yl = (j + 0.5) * dx;
       // Material: lattice levels strictly between the bed and the ground surface.
       if (zs - zb > tol) {
+        const int id = t.releases[owner[c]].id;
         const long k0 = static_cast<long>(std::floor(zb / dx - 0.5)) + 1;
         for (long k = k0; (k + 0.5) * dx < zs; ++k) {
           const double z = (k + 0.5) * dx;
-          if (z > zb) material.push_back({{xl, yl, z}, {}, 0});
+          if (z > zb) material.push_back({{xl, yl, z}, {}, 0, id});
         }
       }
       // Wall: levels at or below the bed within `layers` spacings along the normal.
@@ -173,20 +187,26 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
         const double dn = (zb - z) * cosa;
         if (dn >= t.layers * dx) break;
         const int layer = std::max(0, std::min(t.layers - 1, static_cast<int>(std::floor(dn / dx))));
-        wall.push_back({{xl, yl, z}, nrm, layer});
+        wall.push_back({{xl, yl, z}, nrm, layer, 0});
       }
     }
+  for (const Release3& r : t.releases) {
+    bool any = false;
+    for (const Item& m : material) any = any || m.id == r.id;
+    if (!any)
+      throw InputError({scene_path, r.line, "release"},
+                       "the release zone holds no lattice point at spacing " + std::to_string(dx) +
+                           " m (no release depth inside the region, or thinner than a spacing)");
+  }
   if (material.empty())
-    throw InputError({scene_path, t.release_line ? t.release_line : t.line, "release"},
-                     "the release zone holds no lattice point at spacing " + std::to_string(dx) +
-                         " m (no release depth inside the region, or thinner than a spacing)");
+    throw InputError({scene_path, t.line, "release"}, "the terrain has no release zone");
   const int n = static_cast<int>(material.size() + wall.size());
   s.resize_geometry(n);
   int k = 0;
   for (const Item& m : material) {
     s.id[k] = k + 1;
     s.x[k] = m.x;
-    s.pmat[k] = t.release_id;
+    s.pmat[k] = m.id;
     s.pnbf[k] = 0;
     ++k;
   }
@@ -200,7 +220,12 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
     ++k;
   }
   out.boundary_count = static_cast<int>(wall.size());
-  out.material_counts.push_back({t.release_id, static_cast<int>(material.size())});
+  for (const Item& m : material) {
+    bool merged = false;
+    for (auto& mc : out.material_counts)
+      if (mc.first == m.id) { ++mc.second; merged = true; }
+    if (!merged) out.material_counts.push_back({m.id, 1});
+  }
   out.params = params;
   out.params.particle_count = n;
   out.params.tracks.clear();

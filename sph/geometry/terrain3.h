@@ -16,20 +16,27 @@
 
 namespace sph::geometry {
 
+// One release zone: the ground above a sliding surface (a second elevation raster), a
+// release thickness (a raster of vertical depths), or a polygon in map coordinates with a
+// depth; its particles are material `id`.
+struct Release3 {
+  int id = 1;
+  std::string name;
+  int line = 0;
+  Raster slip;                // sliding surface (cols == 0: none)
+  Raster thickness;           // release thickness [m] (cols == 0: none)
+  std::vector<Vec2> polygon;  // or a zone in map coordinates (empty: none) ...
+  double depth = 0.0;         // ... this deep [m] (vertical) under the ground
+};
+
 struct Terrain3Spec {
   std::string name = "terrain";
   int layers = 3;
   int line = 0;
   Raster ground;              // the pre-failure surface
-  Raster slip;                // sliding surface (cols == 0: none)
-  Raster thickness;           // release thickness [m] (cols == 0: none)
-  std::vector<Vec2> polygon;  // or a release zone in map coordinates (empty: none) ...
-  double polygon_depth = 0.0; // ... this deep [m] (vertical) under the ground
   bool has_crop = false;
   double crop[4] = {0, 0, 0, 0};  // region of interest: x0 y0 x1 y1 in map coordinates
-  int release_id = 1;
-  std::string release_name;
-  int release_line = 0;
+  std::vector<Release3> releases;  // in scene order; they must not overlap
   std::string source;         // for messages
 };
 
@@ -39,7 +46,9 @@ struct Terrain3Grid {
   double origin_x = 0.0, origin_y = 0.0, dx = 0.0;
   int cols = 0, rows = 0;
   std::vector<double> bed, surface;  // cols * rows, index j * cols + i
-  double release_volume = 0.0;       // from the rasters' own cells [m3]
+  // The input volume of each release (in the order of Terrain3Spec::releases) [m3]: a
+  // polygon's area times its depth, or the rasters' own cells inside the region.
+  std::vector<double> release_volumes;
   std::string crs_wkt;
 };
 

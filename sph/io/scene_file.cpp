@@ -364,16 +364,13 @@ Scene parse(const RecordFile& file) {
   }
   for (const PolygonRelease& pr : polygon_releases) {
     if (sc.has_terrain3) {
-      geometry::Terrain3Spec& t3 = sc.terrain3;
-      if (t3.release_line)
-        throw InputError({file.path(), pr.line, "release"},
-                         "a 3D terrain takes one release in this version (that of line " +
-                             std::to_string(t3.release_line) + ")");
-      t3.polygon = pr.polygon;
-      t3.polygon_depth = pr.depth;
-      t3.release_id = pr.id;
-      t3.release_name = pr.name;
-      t3.release_line = pr.line;
+      geometry::Release3 r3;
+      r3.id = pr.id;
+      r3.name = pr.name;
+      r3.line = pr.line;
+      r3.polygon = pr.polygon;
+      r3.depth = pr.depth;
+      sc.terrain3.releases.push_back(r3);
       continue;
     }
     // 2D: the section line through the polygon; the sliding surface lies `depth` below the
@@ -418,15 +415,12 @@ Scene parse(const RecordFile& file) {
   for (const RasterRelease& rr : raster_releases) {
     const geometry::Raster rast = read_raster(rr.path);
     if (sc.has_terrain3) {
-      geometry::Terrain3Spec& t3 = sc.terrain3;
-      if (t3.release_line)
-        throw InputError({file.path(), rr.line, "release"},
-                         "a 3D terrain takes one release in this version (that of line " +
-                             std::to_string(t3.release_line) + ")");
-      (rr.thickness ? t3.thickness : t3.slip) = rast;
-      t3.release_id = rr.id;
-      t3.release_name = rr.name;
-      t3.release_line = rr.line;
+      geometry::Release3 r3;
+      r3.id = rr.id;
+      r3.name = rr.name;
+      r3.line = rr.line;
+      (rr.thickness ? r3.thickness : r3.slip) = rast;
+      sc.terrain3.releases.push_back(r3);
       continue;
     }
     std::vector<Vec2> samples =
@@ -441,7 +435,9 @@ Scene parse(const RecordFile& file) {
              sc.terrain.profile, samples, tol, rr.id, rr.name, rr.line, file.path()))
       sc.releases.push_back(rel);
   }
-  if (sc.has_terrain3 && !sc.terrain3.release_line)
+  std::sort(sc.terrain3.releases.begin(), sc.terrain3.releases.end(),
+            [](const geometry::Release3& a, const geometry::Release3& b) { return a.line < b.line; });
+  if (sc.has_terrain3 && sc.terrain3.releases.empty())
     throw InputError({file.path(), sc.terrain3.line, "release"},
                      "a 3D terrain needs its release: 'release ID NAME raster FILE' (sliding "
                      "surface), 'release ID NAME thickness FILE' or 'release ID NAME polygon "

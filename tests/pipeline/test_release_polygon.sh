@@ -6,6 +6,8 @@
 #    0.00288 m3, within 2 %), every material particle lies inside the polygon in map
 #    coordinates and at most the depth below the ground; a polygon reaching outside the region
 #    of interest is refused naming the point;
+#  - two releases on one 3D terrain, each discretised at its volume (material 1 and 2); two
+#    that overlap are refused;
 #  - 2D: the section line y = 0.1 m crosses the polygon between stations 0.08 and 0.26 m: a
 #    release 0.1 m deep there (0.018 m2 per metre, within 2 %), nothing elsewhere; a polygon
 #    that misses the line is refused.
@@ -33,6 +35,18 @@ awk -v ox="$ox" -v oy="$oy" '!/^#/ && $8 > 0 { X = $2 + ox; Y = $3 + oy
   END { exit bad }' "$W/p3/1.dat" || fail "a material particle outside the polygon"
 { cat "$W/head3.txt"; echo "terrain bed layers 3 raster ground.tif"; polygon 0.08 0.02 0.26 0.3; } > "$W/out3.txt"
 expect_refusal outside "out3.txt:[0-9]*: field 'polygon': the release polygon reaches outside the region of interest at map (0.26, 0.3)" "$W/out3.txt"
+
+# Two releases on one 3D terrain: the block's polygon as material 1 and a second zone down the
+# slope as material 2, each at its own volume; overlapping ones are refused.
+polygon2() { polygon "$@" | sed 's/^release 1 block/release 2 lower/'; }
+{ cat "$W/head3.txt"; echo "terrain bed layers 3 raster ground.tif"; polygon 0.08 0.02 0.26 0.18; polygon2 0.5 0.04 0.7 0.16; } > "$W/two3.txt"
+"$B/discretize" "$W/two3.txt" -o "$W/two3" 2>"$W/two3.log" || { cat "$W/two3.log"; fail "two 3D releases"; }
+grep -q "material 1: 360 particles" "$W/two3.log" && grep -q "material 2: 300 particles" "$W/two3.log" ||
+  fail "two releases: $(grep -E 'material|release' "$W/two3.log")"
+grep -q "release 2: 0.0024 m3 in the input, 0.0024 m3 discretised (N dx^3), +0.00 %" "$W/two3.log" ||
+  fail "release 2 volume: $(grep 'release 2' "$W/two3.log")"
+{ cat "$W/head3.txt"; echo "terrain bed layers 3 raster ground.tif"; polygon 0.08 0.02 0.26 0.18; polygon2 0.2 0.04 0.7 0.16; } > "$W/over3.txt"
+expect_refusal overlap "over3.txt:[0-9]*: field 'release': overlaps the release of line 18" "$W/over3.txt"
 
 sed -n '/^title/,/^screen_every/p' "$D/section.txt" > "$W/head2.txt"
 { cat "$W/head2.txt"; echo "terrain bed layers 3 raster ground.tif section -0.1 0.1 3.0 0.1 station -0.1"; polygon 0.08 0.02 0.26 0.18; } > "$W/p2.txt"
