@@ -54,6 +54,9 @@ struct Parameters {
   // Pressure solver: "iccg", the book's incomplete-Cholesky CG, or "amg", CG preconditioned by
   // hypre's BoomerAMG (iterations that do not grow with resolution; physics/pressure_solver_amg.h)
   std::string ppe_solver = "iccg";
+  // Implicit viscous step: "auto" (sparse Cholesky in 2D up to 2e5 unknowns, scaled ICCG
+  // beyond and in 3D) or "amg" (CG with BoomerAMG, the others as fallback)
+  std::string viscous_solver = "auto";
   // Source of the pressure Poisson equation: (div u*)/dt + alpha (rho0 - rho*)/(rho0 dt^2).
   // divergence 0 with alpha 1 is the book's density-invariant source (eq. 2.45); the default
   // mixes in the divergence-free source (Asai et al. 2012) for a smoother pressure.

@@ -5,6 +5,7 @@
 #include <HYPRE_parcsr_ls.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
 #include <vector>
@@ -39,6 +40,11 @@ void AmgSolver::release() {
 
 AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
                           Eigen::VectorXd& x, double tolerance, int max_iterations) {
+  return solve(K, &b, &x, 1, tolerance, max_iterations);
+}
+
+AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd* b,
+                          Eigen::VectorXd* x, int count, double tolerance, int max_iterations) {
   ensure_mpi();
   release();
   AmgStats st;
@@ -73,7 +79,7 @@ AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::Vec
     HYPRE_IJVectorAssemble(v);
     return v;
   };
-  HYPRE_IJVector bv = vector(b.data()), xv = vector(x.data());
+  HYPRE_IJVector bv = vector(b[0].data()), xv = vector(x[0].data());
   rhs_ = bv;
   sol_ = xv;
   HYPRE_ParCSRMatrix pA;
@@ -98,18 +104,25 @@ AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::Vec
   HYPRE_PCGSetPrecond(pcg, reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSolve),
                       reinterpret_cast<HYPRE_PtrToSolverFcn>(HYPRE_BoomerAMGSetup), amg);
   HYPRE_ParCSRPCGSetup(pcg, pA, pb, px);
-  const HYPRE_Int failed = HYPRE_ParCSRPCGSolve(pcg, pA, pb, px);
-  HYPRE_Int it = 0;
-  HYPRE_Real res = 0.0;
-  HYPRE_PCGGetNumIterations(pcg, &it);
-  HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &res);
-  HYPRE_ClearAllErrors();
-  HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x.data());
+  st.converged = true;
+  for (int q = 0; q < count; ++q) {
+    if (q > 0) {  // the next right-hand side and warm start into the same vectors
+      HYPRE_IJVectorSetValues(bv, static_cast<HYPRE_Int>(n), rows.data(), b[q].data());
+      HYPRE_IJVectorSetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q].data());
+    }
+    const HYPRE_Int failed = HYPRE_ParCSRPCGSolve(pcg, pA, pb, px);
+    HYPRE_Int it = 0;
+    HYPRE_Real res = 0.0;
+    HYPRE_PCGGetNumIterations(pcg, &it);
+    HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &res);
+    HYPRE_ClearAllErrors();
+    HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q].data());
+    st.iterations = std::max(st.iterations, static_cast<int>(it));
+    st.residual = std::max(st.residual, static_cast<double>(res));
+    st.converged = st.converged && !failed && res <= tolerance && it < max_iterations;
+  }
   HYPRE_BoomerAMGDestroy(amg);
   HYPRE_ParCSRPCGDestroy(pcg);
-  st.iterations = it;
-  st.residual = res;
-  st.converged = !failed && res <= tolerance && it < max_iterations;
   return st;
 }
 

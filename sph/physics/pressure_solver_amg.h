@@ -26,6 +26,10 @@ class AmgSolver {
   // the warm start on entry.
   AmgStats solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
                  Eigen::VectorXd& x, double tolerance, int max_iterations);
+  // The same for `count` right-hand sides b[0..count) with one setup (the components of the
+  // implicit viscous step); the statistics are the worst over them.
+  AmgStats solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd* b,
+                 Eigen::VectorXd* x, int count, double tolerance, int max_iterations);
 
  private:
   void release();

@@ -1,5 +1,7 @@
 #include "sph/physics/viscosity_implicit.h"
 
+#include "sph/physics/pressure_solver_amg.h"
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -88,7 +90,28 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
   A.setFromTriplets(trip.begin(), trip.end());
   Eigen::VectorXd sol[D];
   bool solved = false;
-  if (nu <= kDirectLimit && D == 2) {
+  if (in.amg) {
+    // CG with BoomerAMG on the Jacobi-scaled system (unit diagonal: the cap's ten decades of
+    // viscosity become the off-diagonal spread, which the algebraic coarsening follows); one
+    // setup serves the components. Not converged: the solvers below take over.
+    Eigen::VectorXd d = A.diagonal().cwiseSqrt().cwiseInverse();
+    Eigen::SparseMatrix<double> As = d.asDiagonal() * A * d.asDiagonal();
+    Eigen::VectorXd bs[D], ys[D];
+    for (int a = 0; a < D; ++a) {
+      bs[a] = d.cwiseProduct(b[a]);
+      ys[a] = guess[a].cwiseQuotient(d);
+    }
+    AmgSolver amg;
+    const AmgStats a = amg.solve(As, bs, ys, D, tolerance, max_iterations);
+    if (a.converged) {
+      for (int c = 0; c < D; ++c) sol[c] = d.cwiseProduct(ys[c]);
+      st.iterations = a.iterations;
+      st.residual = a.residual;
+      st.converged = true;
+      solved = true;
+    }
+  }
+  if (!solved && nu <= kDirectLimit && D == 2) {
     // Sparse Cholesky (LDL^T, AMD ordering): its cost does not depend on the conditioning,
     // which the Bingham cap makes extreme (see the header); one factorisation serves both
     // velocity components.

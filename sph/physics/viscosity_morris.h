@@ -24,6 +24,9 @@ struct ViscosityInputOf {
   // (null: none) is the walls' implicit friction drag.
   bool viscous_walls = true;
   const WallDragOf<D>* drag = nullptr;
+  // The implicit step's solver: false the sparse Cholesky / scaled ICCG of
+  // viscosity_implicit.h, true CG with hypre's BoomerAMG (`viscous_solver amg`).
+  bool amg = false;
 };
 
 // The no-slip factor beta of eq. 2.120 for material point x against boundary particle j.

@@ -75,3 +75,42 @@ TEST(AmgSolver, EmptySystemIsSolved) {
   Eigen::VectorXd b(0), x(0);
   EXPECT_TRUE(amg.solve(K, b, x, 1e-6, 10).converged);
 }
+
+// The implicit viscous step's kind of system: I + dt K with viscosities jumping by ten decades
+// between a rigid block and a fluid around it, Jacobi-scaled; several right-hand sides with
+// one setup, each as the single-right-hand-side solve gives it.
+TEST(AmgSolver, StiffJumpingCoefficientsAndSeveralRightHandSides) {
+  const int n = 60, N = n * n;
+  std::vector<Eigen::Triplet<double>> t;
+  auto mu = [&](int x, int y) { return (x > 20 && x < 40 && y > 20 && y < 40) ? 1e10 : 1.0; };
+  std::vector<double> diag(N, 1.0);
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      const int i = y * n + x;
+      const int nb[4][2] = {{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}};
+      for (const auto& q : nb) {
+        if (q[0] < 0 || q[0] >= n || q[1] < 0 || q[1] >= n) continue;
+        const double k = 0.5 * (mu(x, y) + mu(q[0], q[1]));
+        t.emplace_back(i, q[1] * n + q[0], -k);
+        diag[i] += k;
+      }
+    }
+  for (int i = 0; i < N; ++i) t.emplace_back(i, i, diag[i]);
+  Eigen::SparseMatrix<double> A(N, N);
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::VectorXd d = A.diagonal().cwiseSqrt().cwiseInverse();
+  Eigen::SparseMatrix<double> As = d.asDiagonal() * A * d.asDiagonal();
+  Eigen::VectorXd b[2] = {d.cwiseProduct(Eigen::VectorXd::Ones(N)),
+                          d.cwiseProduct(Eigen::VectorXd::LinSpaced(N, -1.0, 2.0))};
+  Eigen::VectorXd x[2] = {Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)};
+  sph::physics::AmgSolver amg;
+  const auto st = amg.solve(As, b, x, 2, 1e-8, 500);
+  ASSERT_TRUE(st.converged) << st.iterations << " iterations, residual " << st.residual;
+  EXPECT_LT(st.iterations, 60);
+  for (int q = 0; q < 2; ++q) {
+    Eigen::VectorXd single = Eigen::VectorXd::Zero(N);
+    ASSERT_TRUE(amg.solve(As, b[q], single, 1e-8, 500).converged);
+    EXPECT_LE((As * x[q] - b[q]).norm() / b[q].norm(), 1.01e-8) << q;
+    EXPECT_LE((x[q] - single).norm() / single.norm(), 1e-6) << q;
+  }
+}
