@@ -142,7 +142,8 @@ Parameters read_parameters(const std::string& path) {
   if (k >= recs.size())
     throw InputError({path, recs.back().line, "END"},
                      "the file ends without its last line 'N END': it was cut short (the lines "
-                     "after this one are missing)");
+                     "after this one are missing), or written before 2.dat had that line (run "
+                     "discretize again)");
   if (key_of(recs[k]) != "END") file.fail(recs[k], key_of(recs[k]), "unexpected line");
   if (file.integer(recs[k], 0, "END") != p.particle_count)
     file.fail(recs[k], "END", "must repeat the particle count N = " +
