@@ -37,3 +37,37 @@ for run in "$OUT/dambreak-3d:0.01:0.08" "$d5:0.005:0.03"; do
     echo "   -> FAIL (front_vs_2D $diff, bound $bound)"; echo "FAIL dambreak-3d-vs-2d-$dx" >> "$V"
   fi
 done
+# The elasto-plastic modes in 3D: simple shear, the cantilever beam (2.5 and 5 mm) and the
+# axisymmetric column collapse (a = 0.5 and 1, at 2 and 1 cm).
+for s in shear-elastic-3d elastic-beam-3d column-axisymmetric; do ensure_run "$B" "$OUT" $s; done
+echo "== shear-elastic-3d: Hooke (eq. 4.15) and the exact Jaumann simple shear, in the x-z plane"
+check_case "$V" shear-elastic-3d 0.01 "$B/validate_ep" shear-elastic "$OUT/shear-elastic-3d"
+b5="$OUT/elastic-beam-3d-5mm"
+if [ ! -f "$b5/MOVE.MGF" ] || [ "$ROOT/data/elastic-beam-3d/scene.txt" -nt "$b5/MOVE.MGF" ] || [ "$B/dlsph" -nt "$b5/MOVE.MGF" ]; then
+  run_scene "$B" "$ROOT/data/elastic-beam-3d/scene.txt" "$b5" spacing=0.005 dt=3.2e-5 steps=12500 output_every=100
+fi
+for d in "$OUT/elastic-beam-3d" "$b5"; do
+  echo "== $(basename "$d"): period of the tip against Euler-Bernoulli beam theory"
+  check_case "$V" "$(basename "$d")" 0.02 "$B/validate_ep" plate "$d"
+done
+for a in 0.5 1; do
+  for dx in 0.02 0.01; do
+    d="$OUT/column-axisymmetric-a$a-$dx"
+    [ "$a" = 0.5 ] && [ "$dx" = 0.01 ] && d="$OUT/column-axisymmetric"
+    if [ ! -f "$d/MOVE.MGF" ] || [ "$ROOT/data/column-axisymmetric/scene.txt" -nt "$d/MOVE.MGF" ] || [ "$B/dlsph" -nt "$d/MOVE.MGF" ]; then
+      # a = 1: the column 0.1 m high on a floor of radius 0.32 m (Lube: r_inf = 0.224 m), 0.8 s.
+      if [ "$a" = 1 ]; then
+        sed -e 's/^  0.25 0.0$/  0.32 0.0/' -e 's/^  0.1 0.05$/  0.1 0.1/' -e 's/^  0.0 0.05$/  0.0 0.1/' \
+          "$ROOT/data/column-axisymmetric/scene.txt" > "$OUT/column-axisymmetric-a1.txt"
+        scene="$OUT/column-axisymmetric-a1.txt"; n=8000
+      else
+        scene="$ROOT/data/column-axisymmetric/scene.txt"; n=6000
+      fi
+      case $dx in 0.02) dt=2e-4; n=$((n / 2)) ;; *) dt=1e-4 ;; esac
+      run_scene "$B" "$scene" "$d" spacing=$dx dt=$dt steps=$n output_every=$((n / 6))
+    fi
+    h=0.05; [ "$a" = 1 ] && h=0.1
+    echo "== column-axisymmetric a = $a at $dx m: runout against Lube et al. (2004)"
+    check_case "$V" "column-axisymmetric-a$a-$dx" 0.15 "$B/validate_ep" column "$d" --axisymmetric --length 0.1 --height $h
+  done
+done

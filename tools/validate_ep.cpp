@@ -3,8 +3,9 @@
 //                                  the exact Jaumann solution sxy = G sin g, sxx = G (1 - cos g)
 //   validate_ep shear-mcc DIR      tau-gamma and p-q against the same law at one material point
 //                                  and the closed-form undrained critical state
-//   validate_ep plate DIR          period of the tip against thin-plate theory
-//   validate_ep column DIR         final runout and height against Lube et al. (2005)
+//   validate_ep plate DIR          period of the tip against thin-plate theory (3D: beam theory)
+//   validate_ep column DIR         final runout and height against Lube et al. (2005); with
+//                                  --axisymmetric, a revolved 3D column against Lube (2004)
 // DIR holds 2.dat, STEP.DAT and MOVE.MGF of a run. Measures go to stdout ('name value' rows);
 // --series FILE writes the compared curves; --max-error E makes the exit status 3 when the
 // main error (the last row) exceeds E.
@@ -144,7 +145,9 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
   sph::io::ColumnTable t(dir + "/STEP.DAT");
-  const int ct = t.require("time"), cuy = t.require("uy"), cid = t.require("id");
+  // 3D: the plate extruded across y is a beam of width W with free sides, bending in z.
+  const bool beam = par.dimension == 3;
+  const int ct = t.require("time"), cuy = t.require(beam ? "uz" : "uy"), cid = t.require("id");
   std::vector<double> time, uy;
   int id = 0;
   for (const auto& b : t.blocks())
@@ -156,7 +159,8 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
     }
   const auto c = an::mean_crossings(time, uy);
   const double T = an::period_from_crossings(c);
-  const double omega = an::plate_omega(par.young, par.poisson, par.density, L, H);
+  const double omega = beam ? an::beam_omega(par.young, par.density, L, H)
+                            : an::plate_omega(par.young, par.poisson, par.density, L, H);
   const double Tth = 2.0 * 3.14159265358979323846 / omega;
   const double amp = uy.empty() ? 0.0 : *std::max_element(uy.begin(), uy.end());
   if (cli.has("--series")) {
@@ -166,7 +170,10 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
     f.commit();
   }
   const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
-  std::printf("# oscillating plate L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho (1-nu^2))\n", L, H);
+  if (beam)
+    std::printf("# oscillating beam (3D) L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho)\n", L, H);
+  else
+    std::printf("# oscillating plate L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho (1-nu^2))\n", L, H);
   std::printf("# columns: measure value\n");
   std::printf("crossings %zu\n", c.size());
   std::printf("tip_amplitude_m %.5g\n", amp);
@@ -179,29 +186,45 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
 int column(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double L0 = cli.get_double("--length", 0.2), H0 = cli.get_double("--height", 0.1);
-  const an::Deposit d = an::final_deposit(dir + "/MOVE.MGF", par.spacing, 0.0, 2);
+  // --axisymmetric: a 3D column turned about x = y = 0 (data/column-axisymmetric); L0 is its
+  // radius and the deposit is measured in rings.
+  const bool axi = cli.has("--axisymmetric");
+  if (axi && par.dimension != 3)
+    throw sph::InputError({dir + "/2.dat", 0, "NDIM"}, "--axisymmetric needs a 3D run");
+  const an::Deposit d = axi ? an::final_deposit_radial(dir + "/MOVE.MGF", par.spacing, 2)
+                            : an::final_deposit(dir + "/MOVE.MGF", par.spacing, 0.0, 2);
   // Lube et al. (2005) / Lajeunesse et al. (2005), 2D columns of aspect a < 2.3 (planar
   // runout): (L_inf - L0) / L0 = 1.2 a; the summit is not lowered for a below ~0.7.
+  // Lube et al. (2004), axisymmetric columns of a < 1.7: (r_inf - r0) / r0 = 1.24 a.
   const double a = H0 / L0;
-  const double Lref = L0 * (1.0 + 1.2 * a);
+  const double Lref = L0 * (1.0 + (axi ? 1.24 : 1.2) * a);
   sph::io::ColumnTable t(dir + "/MOVE.MGF");
   const int cpm = t.require("pmat"), cvx = t.require("vx"), cvy = t.require("vy");
+  const int cvz = axi ? t.require("vz") : -1;
   double vmax = 0.0;
   for (const auto& r : t.blocks().back().rows)
-    if (r[cpm] != 0) vmax = std::max(vmax, std::hypot(r[cvx], r[cvy]));
+    if (r[cpm] != 0)
+      vmax = std::max(vmax, std::sqrt(r[cvx] * r[cvx] + r[cvy] * r[cvy] +
+                                      (axi ? r[cvz] * r[cvz] : 0.0)));
   if (cli.has("--series")) {
     sph::io::AtomicFile f(cli.get("--series"));
     f.stream() << "# validate_ep column " << dir << "\n# columns: x[m] height[m]\n";
     for (std::size_t k = 0; k < d.x.size(); ++k) f.stream() << d.x[k] << " " << d.height[k] << "\n";
     f.commit();
   }
-  const double err = std::fabs(d.toe - Lref) / Lref;
   // A toe that does not depend on the spacing: the largest x where the deposit is at least a
   // tenth of the initial height thick (the layered toe above is a thinner layer at finer dx).
   double toe_fixed = 0.0;
   for (std::size_t k = 0; k < d.x.size(); ++k)
     if (d.height[k] >= 0.1 * H0) toe_fixed = d.x[k] + 0.5 * par.spacing;
-  std::printf("# column collapse L0 = %g m, H0 = %g m, a = %g; reference L_inf = L0 (1 + 1.2 a)\n", L0, H0, a);
+  // The main measure: the 2D toe two layers deep (as the book's figures read it); the
+  // axisymmetric toe a tenth of H0 thick, since a revolved column at 1 cm is five layers high
+  // and two layers there are 40 % of H0 (both are printed).
+  const double err = std::fabs((axi ? toe_fixed : d.toe) - Lref) / Lref;
+  if (axi)
+    std::printf("# axisymmetric column collapse r0 = %g m, H0 = %g m, a = %g; reference r_inf = r0 (1 + 1.24 a)\n", L0, H0, a);
+  else
+    std::printf("# column collapse L0 = %g m, H0 = %g m, a = %g; reference L_inf = L0 (1 + 1.2 a)\n", L0, H0, a);
   std::printf("# columns: measure value\n");
   std::printf("final_max_velocity_m_s %.4g\n", vmax);
   std::printf("front_particle_m %.5g\n", d.front);
@@ -210,6 +233,10 @@ int column(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("runout_reference_m %.5g\n", Lref);
   std::printf("runout_toe_m %.5g\n", d.toe);
   std::printf("runout_toe_tenth_height_m %.5g\n", toe_fixed);
+  if (axi) {
+    std::printf("runout_toe_two_layers_rel_error %.5f\n", std::fabs(d.toe - Lref) / Lref);
+    std::printf("runout_front_particle_rel_error %.5f\n", std::fabs(d.front - Lref) / Lref);
+  }
   std::printf("runout_rel_error %.5f\n", err);
   return verdict(err, cli);
 }
@@ -224,7 +251,8 @@ int body(int argc, char** argv) {
        {"--rate", "", "R", "shear-elastic: frame shear rate [1/s] (0.1)"},
        {"--length", "", "L", "plate / column: plate length or column length L0 [m] (0.2)"},
        {"--thickness", "", "H", "plate: thickness [m] (0.02)"},
-       {"--height", "", "H0", "column: initial height [m] (0.1)"}},
+       {"--height", "", "H0", "column: initial height [m] (0.1)"},
+       {"--axisymmetric", "", "", "column: a 3D column turned about x = y = 0; --length is its radius"}},
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {

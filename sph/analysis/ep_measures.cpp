@@ -27,9 +27,12 @@ void push_state(StressPath& out, double t, double gamma, const physics::Stress2&
 
 StressPath read_stress_path(const std::string& step_dat, int track_id) {
   io::ColumnTable t(step_dat);
+  // A 3D run sheared in the x-z plane (the extruded section): its section plane is the 2D
+  // plane, so x-z-y read as x-y-z and sxz / exz as the in-plane shear.
+  const bool section3 = t.column("sxz") >= 0;
   const int cid = t.require("id"), ct = t.require("time"), cxx = t.require("sxx"),
-            cyy = t.require("syy"), czz = t.require("szz"), cxy = t.require("sxy"),
-            cexy = t.require("exy");
+            cyy = t.require(section3 ? "szz" : "syy"), czz = t.require(section3 ? "syy" : "szz"),
+            cxy = t.require(section3 ? "sxz" : "sxy"), cexy = t.require(section3 ? "exz" : "exy");
   StressPath out;
   for (const auto& b : t.blocks())
     for (const auto& r : b.rows) {
@@ -85,6 +88,11 @@ double period_from_crossings(const std::vector<double>& c) {
   return 2.0 * (c.back() - c.front()) / static_cast<double>(c.size() - 1);
 }
 
+double beam_omega(double young, double rho, double length, double thickness) {
+  const double k = geometry::kCantileverKL / length;
+  return std::sqrt(young * thickness * thickness * std::pow(k, 4) / (12.0 * rho));
+}
+
 double plate_omega(double young, double poisson, double rho, double length, double thickness) {
   const double k = geometry::kCantileverKL / length;
   return std::sqrt(young * thickness * thickness * std::pow(k, 4) /
@@ -115,6 +123,49 @@ Deposit final_deposit(const std::string& move_mgf, double dx, double x0, int min
     d.x.push_back(x0 + (b + 0.5) * dx);
     d.height.push_back(h);
     if (count[b] >= min_layers && h >= (min_layers - 0.5) * dx) d.toe = x0 + (b + 1) * dx;
+  }
+  if (!d.height.empty()) d.height_at_wall = d.height.front();
+  return d;
+}
+
+Deposit final_deposit_radial(const std::string& move_mgf, double dx, int min_layers) {
+  io::ColumnTable t(move_mgf);
+  const int cpm = t.require("pmat"), cx = t.require("x"), cy = t.require("y"),
+            cz = t.require("z");
+  if (t.blocks().empty()) throw InputError({move_mgf, 0, ""}, "no frames");
+  const auto& rows = t.blocks().back().rows;
+  double zmin = 1e300;
+  for (const auto& r : rows)
+    if (r[cpm] != 0) zmin = std::min(zmin, r[cz]);
+  std::map<std::pair<long, long>, double> top;   // plan cell -> thickness
+  Deposit d;
+  for (const auto& r : rows) {
+    if (r[cpm] == 0) continue;
+    const std::pair<long, long> c{static_cast<long>(std::floor(r[cx] / dx)),
+                                  static_cast<long>(std::floor(r[cy] / dx))};
+    const double h = r[cz] - zmin + dx;
+    auto it = top.find(c);
+    if (it == top.end() || h > it->second) top[c] = h;
+    d.front = std::max(d.front, std::hypot(r[cx], r[cy]));
+  }
+  auto ring = [&](long i, long j) {
+    return static_cast<long>(std::floor(std::hypot((i + 0.5) * dx, (j + 0.5) * dx) / dx));
+  };
+  const long reach = static_cast<long>(std::ceil(d.front / dx)) + 1;
+  std::map<long, double> sum;
+  std::map<long, int> cells;
+  for (long i = -reach; i < reach; ++i)
+    for (long j = -reach; j < reach; ++j) {
+      const long b = ring(i, j);
+      ++cells[b];
+      const auto it = top.find({i, j});
+      sum[b] += it == top.end() ? 0.0 : it->second;
+    }
+  for (const auto& [b, n] : cells) {
+    const double h = sum[b] / n;
+    d.x.push_back((b + 0.5) * dx);
+    d.height.push_back(h);
+    if (h >= (min_layers - 0.5) * dx) d.toe = (b + 1) * dx;
   }
   if (!d.height.empty()) d.height_at_wall = d.height.front();
   return d;

@@ -14,6 +14,8 @@ namespace sph::analysis {
 struct StressPath {
   std::vector<double> time, gamma, sxx, syy, szz, sxy, p, q;
 };
+// A 3D STEP.DAT (with sxz) is read in its x-z section plane: sxx, szz, syy, sxz become the
+// path's sxx, syy, szz (out of plane), sxy.
 StressPath read_stress_path(const std::string& step_dat, int track_id = 0);
 
 // Homogeneous simple shear v_x = gamma_dot y of one material point with the Modified Cam-Clay
@@ -29,6 +31,9 @@ double period_from_crossings(const std::vector<double>& crossings);   // 0 if < 
 // Angular frequency of the first bending mode of a clamped plate (thin-plate theory, plane
 // strain): omega^2 = E H^2 k^4 / (12 rho (1 - nu^2)), k = 1.875 / L.
 double plate_omega(double young, double poisson, double rho, double length, double thickness);
+// The same mode of a cantilever beam with free sides (Euler-Bernoulli, the 3D run of a narrow
+// plate): omega^2 = E H^2 k^4 / (12 rho), without the plane-strain factor.
+double beam_omega(double young, double rho, double length, double thickness);
 
 // The deposit of a collapsed column: the height of the material (top particle + dx/2) in bins
 // of width dx along x from x0, the front (largest x of a particle) and the toe, the largest x
@@ -38,5 +43,11 @@ struct Deposit {
   double front = 0.0, toe = 0.0, height_at_wall = 0.0;
 };
 Deposit final_deposit(const std::string& move_mgf, double dx, double x0, int min_layers);
+// The same for an axisymmetric 3D deposit about x = y = 0 (a revolved column): x holds ring
+// radii (rings of width dx), height the mean thickness of the plan cells (dx x dx, empty ones
+// counted as 0) whose centres lie in the ring, from the top particle of each cell; toe is the
+// outer radius of the last ring at least min_layers - 1/2 spacings thick; front the farthest
+// particle's radius; height_at_wall the thickness of the innermost ring (at the axis).
+Deposit final_deposit_radial(const std::string& move_mgf, double dx, int min_layers);
 
 }  // namespace sph::analysis

@@ -171,9 +171,6 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.dimension == 2 || p.dimension == 3, "NDIM",
        "must be 2 or 3, found " + std::to_string(p.dimension));
   need(p.dimension == 3 || p.gz == 0, "GZ", "a 2D run has no z axis: its vertical is y (GY)");
-  // 3D is built for the hydrodynamic modes (docs/architecture.md, "Dimension").
-  need(p.dimension != 3 || is_hydrodynamic(p.mode), "NDIM",
-       "3D runs water or Bingham soil in this version (the elasto-plastic modes are 2D)");
   need(p.vtk == 0 || p.vtk == 1, "VTK", "must be 0 or 1");
   need(p.checkpoint_minutes >= 0, "CKPTMIN", "must not be negative (0: no checkpoints by time)");
   need(p.checkpoint_every >= 0, "CKPTSTEPS", "must not be negative (0: no checkpoints by steps)");

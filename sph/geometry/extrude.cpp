@@ -5,6 +5,7 @@
 #include <map>
 
 #include "sph/core/error.h"
+#include "sph/geometry/revolve.h"
 
 namespace sph::geometry {
 
@@ -112,6 +113,9 @@ Discretization3 extrude(const Scene& sc, const Discretization& sec) {
   return out;
 }
 
-Discretization3 discretize3(const Scene& scene) { return extrude(scene, discretize(scene)); }
+Discretization3 discretize3(const Scene& scene) {
+  if (scene.revolve) return revolve(scene, discretize(scene));
+  return extrude(scene, discretize(scene));
+}
 
 }  // namespace sph::geometry

@@ -16,7 +16,8 @@ namespace sph::geometry {
 // InputError naming the width line when the width is not a whole number of spacings.
 Discretization3 extrude(const Scene& scene, const Discretization& section);
 
-// Both steps: the section, then the extrusion.
+// Both steps: the section, then the extrusion (or, for a `revolve` scene, the turn about
+// x = 0 of geometry/revolve.h).
 Discretization3 discretize3(const Scene& scene);
 
 }  // namespace sph::geometry

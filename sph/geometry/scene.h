@@ -59,6 +59,10 @@ struct Scene {
   double width = 0.0;
   bool side_walls = true;
   int width_line = 0;
+  // 3D alternative to `width`: `revolve` turns the x-z section about its axis x = 0 (x is the
+  // radius), for axisymmetric bodies such as a granular column (geometry/revolve.h).
+  bool revolve = false;
+  int revolve_line = 0;
   std::vector<WallSpec> walls;
   std::vector<MaterialSpec> materials;
   std::vector<TrackSpec> tracks;

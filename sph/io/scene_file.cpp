@@ -101,6 +101,10 @@ Scene parse(const RecordFile& file) {
       sc.width = file.number(r, 1, "width");
       if (!(sc.width > 0)) file.fail(r, "width", "must be positive");
       sc.width_line = r.line;
+    } else if (key == "revolve") {
+      if (r.tokens.size() != 1) file.fail(r, "revolve", "takes no value (the section turns about x = 0)");
+      sc.revolve = true;
+      sc.revolve_line = r.line;
     } else if (key == "side_walls") {
       if (r.tokens.size() != 2 || (r.tokens[1] != "0" && r.tokens[1] != "1"))
         file.fail(r, "side_walls", "expected 0 (open ends) or 1 (walls at y = 0 and y = width)");
@@ -471,15 +475,23 @@ Scene parse(const RecordFile& file) {
     if (!given.count("kernel")) p.kernel = geometry::kDefaultKernel3;
     if (have_slope)
       throw InputError({file.path(), 0, "slope"}, "is a 2D key; in 3D give the gravity vector");
-    if (sc.width_line == 0 && !sc.has_terrain3)
+    if (sc.width_line == 0 && !sc.has_terrain3 && !sc.revolve)
       throw InputError({file.path(), 0, "width"},
-                       "missing: a 3D scene extrudes its x-z section across y from 0 to 'width W'");
+                       "missing: a 3D scene extrudes its x-z section across y from 0 to 'width W' "
+                       "(or turns it about x = 0 with 'revolve')");
+    if (sc.revolve && sc.width_line)
+      throw InputError({file.path(), sc.width_line, "width"},
+                       "a revolved section has no width (give 'revolve' or 'width', not both)");
+    if (sc.revolve && sc.has_terrain3)
+      throw InputError({file.path(), sc.revolve_line, "revolve"}, "a 3D terrain cannot be revolved");
   } else {
     if (gravity_components == 3)
       throw InputError({file.path(), gravity_line, "gravity"},
                        "three components need 'dimension 3'; a 2D scene gives 'gravity gx gy'");
     if (sc.width_line)
       throw InputError({file.path(), sc.width_line, "width"}, "is a 3D key (needs 'dimension 3')");
+    if (sc.revolve)
+      throw InputError({file.path(), sc.revolve_line, "revolve"}, "is a 3D key (needs 'dimension 3')");
   }
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;

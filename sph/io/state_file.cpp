@@ -61,9 +61,18 @@ std::vector<Column<D>> columns_for(Mode mode) {
     DBL_COL("syy", stress.syy[i]);
     DBL_COL("szz", stress.szz[i]);
     DBL_COL("sxy", stress.sxy[i]);
+    if constexpr (D == 3) {
+      DBL_COL("sxz", stress.sxz[i]);
+      DBL_COL("syz", stress.syz[i]);
+    }
     DBL_COL("exx", stress.exx[i]);
     DBL_COL("eyy", stress.eyy[i]);
+    if constexpr (D == 3) DBL_COL("ezz", stress.ezz[i]);
     DBL_COL("exy", stress.exy[i]);
+    if constexpr (D == 3) {
+      DBL_COL("exz", stress.exz[i]);
+      DBL_COL("eyz", stress.eyz[i]);
+    }
     DBL_COL("epsp", stress.plastic_strain[i]);
     if (mode == Mode::CamClay) {
       DBL_COL("pc", stress.pc[i]);

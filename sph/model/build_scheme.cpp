@@ -36,8 +36,7 @@ std::unique_ptr<schemes::Scheme> build_scheme<2>(const Parameters& p) {
                        ") is not available in this build");
 }
 
-// 3D: water (projection or weakly compressible) and Bingham soil (check_parameters refuses
-// the elasto-plastic modes in 3D).
+// 3D: every mode, as in 2D.
 template <>
 std::unique_ptr<schemes::Scheme3> build_scheme<3>(const Parameters& p) {
   kernels::Kernel3 kernel;
@@ -52,12 +51,15 @@ std::unique_ptr<schemes::Scheme3> build_scheme<3>(const Parameters& p) {
       return std::make_unique<schemes::ProjectionISPH3>(
           p, kernel, physics::bingham_viscosity<3>(p),
           "Bingham, Mohr-Coulomb yield, eta' capped at eta_max (4.6-4.10, Uzuoka 1998)");
-    default:
-      break;
+    case Mode::Elastic:
+    case Mode::DruckerPrager:
+    case Mode::CamClay:
+      return std::make_unique<schemes::SolidExplicit3>(p, kernel);
   }
-  throw InputError({"2.dat", 0, "NDIM"},
-                   std::string("mode ") + mode_name(p.mode) +
-                       " is 2D in this version; 3D runs water (either scheme) and Bingham soil");
+  throw InputError({"2.dat", 0, "mode"},
+                   std::string("mode ") + mode_family(p.mode) + "=" +
+                       std::to_string(mode_value(p.mode)) + " (" + mode_name(p.mode) +
+                       ") is not available in this build");
 }
 
 }  // namespace sph::model

@@ -110,7 +110,7 @@ InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p) {
       for (int i = 0; i < n; ++i)
         s.rho[i] = s.is_boundary(i) ? p.density : physics::tait_density(eos, s.p[i]);
     }
-  } else if constexpr (D == 2) {
+  } else {
     StressFields& st = s.stress;
     for (int i = 0; i < n; ++i) {
       // Boundary particles carry their own stress in the solid scheme (docs/physics-ep.md):
@@ -129,10 +129,17 @@ InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p) {
         sh = p.k0 * sv;
       }
       if (p.mode == Mode::CamClay && p.k0 <= 0) sv = sh = -p.mcc_p0;
-      // Gravity along y in the scene frame: the vertical is the y axis of the stress.
-      st.syy[i] = sv;
-      st.sxx[i] = sh;
-      st.szz[i] = sh;
+      // Gravity along y in a 2D scene (y is the vertical of the stress, szz the out-of-plane
+      // component); along z in 3D.
+      if constexpr (D == 2) {
+        st.syy[i] = sv;
+        st.sxx[i] = sh;
+        st.szz[i] = sh;
+      } else {
+        st.szz[i] = sv;
+        st.sxx[i] = sh;
+        st.syy[i] = sh;
+      }
       st.sxy[i] = 0.0;
       if (p.mode == Mode::CamClay) {
         const double pm = -(st.sxx[i] + st.syy[i] + st.szz[i]) / 3.0;

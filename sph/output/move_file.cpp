@@ -12,7 +12,9 @@ MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& proven
   std::string columns = dimension == 3
                             ? "# columns: id pmat x[m] y[m] z[m] vx[m/s] vy[m/s] vz[m/s] p[Pa] rho[kg/m3]"
                             : "# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
-  columns += is_hydrodynamic(mode) ? " free[-]" : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
+  columns += is_hydrodynamic(mode) ? " free[-]"
+             : dimension == 3       ? " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] epsp[-]"
+                                    : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     frames_ = copy_before_step(path, columns, resume_step, os);
@@ -31,7 +33,18 @@ void MoveFile::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   for (int i = 0; i < s.size(); ++i) {
     int len;
     if constexpr (D == 3) {
-      // 3D: the hydrodynamic fields only (check_parameters refuses a 3D solid run).
+      if (!hydro) {
+        const StressFields& t = s.stress;
+        const double pm = -(t.sxx[i] + t.syy[i] + t.szz[i]) / 3.0;
+        len = std::snprintf(
+            buf, sizeof buf,
+            "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n",
+            s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y, s.v[i].z, pm,
+            s.rho[i], t.sxx[i], t.syy[i], t.szz[i], t.sxy[i], t.sxz[i], t.syz[i],
+            t.plastic_strain[i]);
+        os.write(buf, len);
+        continue;
+      }
       len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g %d\n",
                           s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y,
                           s.v[i].z, s.p[i], s.rho[i], int(s.free_surface[i]));

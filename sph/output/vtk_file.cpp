@@ -150,7 +150,7 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   os << "<?xml version=\"1.0\"?>\n"
      << "<!-- geosph particle snapshot, mode " << mode_name(mode_) << ", " << D
      << "D, step " << step << ". Units: Points [m], velocity [m/s], rho [kg/m3], p sxx syy szz"
-     << " sxy [Pa], epsp [-], TimeValue [s] -->\n"
+     << " sxy (sxz syz in 3D) [Pa], epsp [-], TimeValue [s] -->\n"
      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
      << " header_type=\"UInt32\">\n"
      << "  <UnstructuredGrid>\n";
@@ -186,6 +186,10 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
     data_array(os, "Float64", "syy", 1, scalars(n, [&](int i) { return st.syy[i]; }));
     data_array(os, "Float64", "szz", 1, scalars(n, [&](int i) { return st.szz[i]; }));
     data_array(os, "Float64", "sxy", 1, scalars(n, [&](int i) { return st.sxy[i]; }));
+    if constexpr (D == 3) {
+      data_array(os, "Float64", "sxz", 1, scalars(n, [&](int i) { return st.sxz[i]; }));
+      data_array(os, "Float64", "syz", 1, scalars(n, [&](int i) { return st.syz[i]; }));
+    }
     data_array(os, "Float64", "epsp", 1,
                scalars(n, [&](int i) { return st.plastic_strain[i]; }));
   }

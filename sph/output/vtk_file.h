@@ -8,7 +8,7 @@
 //   id, pmat (Int32); velocity [m/s] (Float64, 3 components, vz = 0 in 2D); rho [kg/m3];
 //   hydrodynamic modes: p [Pa], free (UInt8, eq. 2.115 free-surface flag);
 //   elasto-plastic modes: p [Pa] = -(sxx + syy + szz)/3 (mean pressure, as MOVE.MGF writes it),
-//   sxx syy szz sxy [Pa] (tension positive) and epsp [-] (accumulated plastic strain).
+//   sxx syy szz sxy [Pa] (3D: also sxz syz; tension positive) and epsp [-] (accumulated plastic strain).
 // FieldData TimeValue [s] and step let ParaView show the time of a lone .vtu.
 // Arrays are format="binary": inline base64 of a UInt32 byte count followed by the
 // little-endian values (VTK's own uncompressed layout, header_type="UInt32"), so one array

@@ -34,6 +34,8 @@ void ParticleSetOf<D>::allocate_state(Mode mode) {
     StressFields& s = stress;
     for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain})
       f->assign(n, 0.0);
+    if constexpr (D == 3)
+      for (auto* f : {&s.sxz, &s.syz, &s.ezz, &s.exz, &s.eyz}) f->assign(n, 0.0);
     if (mode == Mode::CamClay) {
       s.pc.assign(n, 0.0);
       s.void_ratio.assign(n, 0.0);
@@ -73,7 +75,7 @@ int ParticleSetOf<D>::remove(const std::vector<char>& gone) {
   compact(free_surface, gone);
   StressFields& s = stress;
   for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain,
-                  &s.pc, &s.void_ratio})
+                  &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz, &s.exz, &s.eyz})
     compact(*f, gone);
   return before - size();
 }
@@ -85,7 +87,8 @@ std::size_t ParticleSetOf<D>::bytes() const {
                       b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface);
   const StressFields& s = stress;
   for (const auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy,
-                        &s.plastic_strain, &s.pc, &s.void_ratio})
+                        &s.plastic_strain, &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz,
+                        &s.exz, &s.eyz})
     total += b(*f);
   return total;
 }

@@ -13,17 +13,18 @@ namespace sph {
 enum Dof : int { kFree = 0, kFixedX = 1, kFixedY = 2, kFixedXY = 3 };
 
 struct StressFields {
-  // Cauchy stress (tension positive) and total strain, plane strain keeping sigma_zz.
+  // Cauchy stress (tension positive) and total strain. 2D: plane strain keeping sigma_zz (the
+  // out-of-plane component); 3D (z vertical) adds the components below, empty in 2D.
   std::vector<double> sxx, syy, szz, sxy;
   std::vector<double> exx, eyy, exy;
+  std::vector<double> sxz, syz, ezz, exz, eyz;   // 3D only
   std::vector<double> plastic_strain;   // accumulated equivalent plastic strain
   std::vector<double> pc;               // MCC preconsolidation pressure (EP = 3 only)
   std::vector<double> void_ratio;       // MCC void ratio (EP = 3 only)
 };
 
 // D = 2 (plane strain, the book's 2D) or 3. Positions, velocities and wall normals are Vec<D>;
-// the stress fields are the plane-strain components (2D only: a 3D set of a solid mode is
-// refused until the 3D laws land, see docs/architecture.md).
+// the stress fields are the plane-strain components in 2D and the full tensor in 3D.
 template <int D>
 struct ParticleSetOf {
   using V = Vec<D>;

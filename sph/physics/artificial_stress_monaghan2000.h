@@ -8,12 +8,14 @@
 // R'_a = -epsilon sigma'_a / rho_i^2, a compressive one gives 0 (Gray et al. 2001, eq. 22);
 // R_i is R' rotated back. The term is a short-range repulsion that switches on only where the
 // material is in tension, where SPH pairs otherwise clump (Swegle et al. 1995).
-// Gray et al. use epsilon = 0.3 for elastic solids.
+// Gray et al. use epsilon = 0.3 for elastic solids. In 3D the principal frame is that of the
+// full stress tensor (three principal components; Eigen's closed-form 3x3 eigensolver).
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
+#include "sph/physics/stress3.h"
 
 namespace sph::physics {
 
@@ -31,11 +33,31 @@ struct StressTerm2 {
 StressTerm2 artificial_stress_tensor(double epsilon, double sxx, double syy, double sxy,
                                      double rho);
 
+// 3D: R_i of the full tensor (a symmetric tensor, Stress3-shaped).
+Stress3 artificial_stress_tensor(double epsilon, const Stress3& s, double rho);
+
+template <int D>
+struct ArtificialStressTermType;
+template <>
+struct ArtificialStressTermType<2> {
+  using type = StressTerm2;
+};
+template <>
+struct ArtificialStressTermType<3> {
+  using type = Stress3;
+};
+template <int D>
+using ArtificialStressTerm = typename ArtificialStressTermType<D>::type;
+
 // Fills R for every particle (boundary ones included, from the stress they carry) and adds
 // the term to acc_i for active particles.
 void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList& pairs,
                            const std::vector<double>& m, const std::vector<double>& rho,
                            const StressFields& stress, const std::vector<char>& active,
                            std::vector<StressTerm2>& R, std::vector<Vec2>& acc);
+void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList3& pairs,
+                           const std::vector<double>& m, const std::vector<double>& rho,
+                           const StressFields& stress, const std::vector<char>& active,
+                           std::vector<Stress3>& R, std::vector<Vec3>& acc);
 
 }  // namespace sph::physics

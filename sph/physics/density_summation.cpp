@@ -25,7 +25,9 @@ template void density_summation(const neighbors::PairListOf<Vec2>&, const std::v
 template void density_summation(const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
                                 std::vector<double>&);
 
-void density_summation_normalised(const neighbors::PairList& pl, const std::vector<double>& m,
+template <class V>
+void density_summation_normalised(const neighbors::PairListOf<V>& pl,
+                                  const std::vector<double>& m,
                                   const std::vector<double>& rho_old, std::vector<double>& rho) {
   const int n = pl.size();
   std::vector<double> out(n);
@@ -42,6 +44,13 @@ void density_summation_normalised(const neighbors::PairList& pl, const std::vect
   }
   rho.swap(out);
 }
+
+template void density_summation_normalised(const neighbors::PairListOf<Vec2>&,
+                                           const std::vector<double>&, const std::vector<double>&,
+                                           std::vector<double>&);
+template void density_summation_normalised(const neighbors::PairListOf<Vec3>&,
+                                           const std::vector<double>&, const std::vector<double>&,
+                                           std::vector<double>&);
 
 double lattice_number_density(const kernels::Kernel2& kernel, double dx) {
   return std::visit(

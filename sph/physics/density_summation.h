@@ -11,7 +11,9 @@ namespace sph::physics {
 template <class V>
 void density_summation(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
                        std::vector<double>& rho_out);
-void density_summation_normalised(const neighbors::PairList& pairs, const std::vector<double>& m,
+template <class V>
+void density_summation_normalised(const neighbors::PairListOf<V>& pairs,
+                                  const std::vector<double>& m,
                                   const std::vector<double>& rho_old,
                                   std::vector<double>& rho_out);
 

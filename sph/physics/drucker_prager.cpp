@@ -43,22 +43,27 @@ DruckerPrager make_drucker_prager(double young, double poisson, double phi_deg,
   return m;
 }
 
-double dp_yield(const DruckerPrager& m, const Stress2& s) {
+namespace {
+
+template <class S>
+double yield_of(const DruckerPrager& m, const S& s) {
   return m.alpha_phi * trace(s) + sqrt_j2(s) - m.k_c;
 }
 
-double dp_yield_scale(const DruckerPrager& m, const Stress2& s) {
+template <class S>
+double yield_scale_of(const DruckerPrager& m, const S& s) {
   return std::max(1.0, m.k_c + std::fabs(m.alpha_phi * trace(s)) + sqrt_j2(s));
 }
 
-DPResult drucker_prager_update(const DruckerPrager& m, const Stress2& s, const Strain2& de) {
+template <class S>
+DPResultOf<S> update(const DruckerPrager& m, const S& s, const StrainOfStress<S>& de) {
   const ElasticModuli& el = m.elastic;
-  const Stress2 trial = s + hooke_increment(el, de);
+  const S trial = s + hooke_increment(el, de);
   const double mean_tr = mean_stress(trial);
-  const Stress2 dev_tr = deviator(trial);
+  const S dev_tr = deviator(trial);
   const double j_tr = std::sqrt(0.5 * contract(dev_tr));
 
-  DPResult r;
+  DPResultOf<S> r;
   double mean = mean_tr, j = j_tr;
   const double f_tr = 3.0 * m.alpha_phi * mean_tr + j_tr - m.k_c;
   if (f_tr > 0.0) {
@@ -87,14 +92,29 @@ DPResult drucker_prager_update(const DruckerPrager& m, const Stress2& s, const S
     return r;
   }
   const double scale = j_tr > 0.0 ? j / j_tr : 0.0;
-  const Stress2 dev = dev_tr * scale;
+  const S dev = dev_tr * scale;
   r.stress = isotropic_plus(mean, dev);
   // Plastic strain = C^-1 (sigma_tr - sigma): deviatoric part (s_tr - s) / 2G, volumetric
   // part 3 (mean_tr - mean) / 3K.
-  const Stress2 dep = (dev_tr - dev) * (el.G > 0.0 ? 1.0 / (2.0 * el.G) : 0.0);
+  const S dep = (dev_tr - dev) * (el.G > 0.0 ? 1.0 / (2.0 * el.G) : 0.0);
   r.plastic_shear = std::sqrt(2.0 / 3.0 * contract(dep));
   r.plastic_volumetric = el.K > 0.0 ? (mean_tr - mean) / el.K : 0.0;
   return r;
+}
+
+}  // namespace
+
+double dp_yield(const DruckerPrager& m, const Stress2& s) { return yield_of(m, s); }
+double dp_yield(const DruckerPrager& m, const Stress3& s) { return yield_of(m, s); }
+double dp_yield_scale(const DruckerPrager& m, const Stress2& s) { return yield_scale_of(m, s); }
+double dp_yield_scale(const DruckerPrager& m, const Stress3& s) { return yield_scale_of(m, s); }
+
+DPResult drucker_prager_update(const DruckerPrager& m, const Stress2& s, const Strain2& de) {
+  return update(m, s, de);
+}
+DPResultOf<Stress3> drucker_prager_update(const DruckerPrager& m, const Stress3& s,
+                                          const Strain3& de) {
+  return update(m, s, de);
 }
 
 }  // namespace sph::physics

@@ -25,8 +25,13 @@
 //            (return to the cut-off plane, or to the cone/cut-off corner), deviator radial.
 // The returned stress always satisfies f <= 0 (= 0 up to rounding when plastic) and
 // I1/3 <= T.
+//
+// 3D: the same law on the full tensor (drucker_prager_update for Stress3), with the same
+// constants: the cone of eqs. 2.90-2.91 is the plane-strain match, which in 3D lies inside the
+// Mohr-Coulomb pyramid, below the cones through its extension and compression meridians (the
+// book gives no 3D constants; docs/physics-ep.md).
 #include "sph/physics/linear_elastic.h"
-#include "sph/physics/stress2.h"
+#include "sph/physics/stress3.h"
 
 namespace sph::physics {
 
@@ -49,20 +54,26 @@ DruckerPrager make_drucker_prager(double young, double poisson, double phi_deg,
 
 // f = alpha_phi I1 + sqrt(J2) - k_c [Pa].
 double dp_yield(const DruckerPrager& m, const Stress2& s);
+double dp_yield(const DruckerPrager& m, const Stress3& s);
 // A stress scale for relative tests of f: k_c + |alpha I1| + sqrt(J2) (never below 1 Pa).
 double dp_yield_scale(const DruckerPrager& m, const Stress2& s);
+double dp_yield_scale(const DruckerPrager& m, const Stress3& s);
 
 enum class DPReturn { Elastic, Cone, Apex, Tension };
 
-struct DPResult {
-  Stress2 stress;
+template <class S>
+struct DPResultOf {
+  S stress;
   DPReturn kind = DPReturn::Elastic;
   double plastic_shear = 0.0;        // equivalent deviatoric plastic strain sqrt(2/3 e:e)
   double plastic_volumetric = 0.0;   // tr(d eps^p), dilation positive
 };
+using DPResult = DPResultOf<Stress2>;
 
 // Elastic predictor (linear_elastic) and return to the yield surface, for the strain
 // increment de from stress s.
 DPResult drucker_prager_update(const DruckerPrager& m, const Stress2& s, const Strain2& de);
+DPResultOf<Stress3> drucker_prager_update(const DruckerPrager& m, const Stress3& s,
+                                          const Strain3& de);
 
 }  // namespace sph::physics

@@ -22,7 +22,12 @@
 // a step before and after the law, so invariants (and so yield-surface consistency) are kept
 // exactly and the update is second order for the hypoelastic case; RotationScheme::Explicit
 // is the book's forward-Euler form (rotation rate at sigma^n, then the law), first order.
-#include "sph/physics/stress2.h"
+//
+// 3D (VelocityGradient3, Stress3): the same with the full tensors, W sigma + sigma W^T for
+// W = (L - L^T)/2 and Q = exp(W dt) by Rodrigues' formula; for a plane motion it is the 2D
+// update with sigma_zz carried unchanged.
+#include "sph/core/vec3.h"
+#include "sph/physics/stress3.h"
 
 namespace sph::physics {
 
@@ -62,6 +67,50 @@ constexpr Stress2 rotate_explicit(const Stress2& s, double w, double dt) {
 Stress2 rotate_exact(const Stress2& s, double w, double dt);
 
 enum class RotationScheme { Explicit, Strang };
+
+// 3D: L(a, b) = dv_a / dx_b.
+struct VelocityGradient3 {
+  double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  double operator()(int r, int c) const { return a[r][c]; }
+};
+
+template <int D>
+struct VelocityGradientType;
+template <>
+struct VelocityGradientType<2> {
+  using type = VelocityGradient;
+};
+template <>
+struct VelocityGradientType<3> {
+  using type = VelocityGradient3;
+};
+template <int D>
+using VelocityGradientOf = typename VelocityGradientType<D>::type;
+
+inline void add_pair_to_velocity_gradient(VelocityGradient3& L, double volume_j, const Vec3& dv,
+                                          const Vec3& gradW) {
+  const double d[3] = {dv.x, dv.y, dv.z}, g[3] = {gradW.x, gradW.y, gradW.z};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) L.a[r][c] += volume_j * d[r] * g[c];
+}
+constexpr Strain3 strain_rate(const VelocityGradient3& L) {
+  return {L.a[0][0], L.a[1][1], L.a[2][2], 0.5 * (L.a[0][1] + L.a[1][0]),
+          0.5 * (L.a[0][2] + L.a[2][0]), 0.5 * (L.a[1][2] + L.a[2][1])};
+}
+// W sigma + sigma W^T for W = (L - L^T)/2.
+Stress3 jaumann_rotation_rate(const Stress3& s, const VelocityGradient3& L);
+Stress3 rotate_explicit(const Stress3& s, const VelocityGradient3& L, double dt);
+// Q s Q^T with Q = exp(W dt).
+Stress3 rotate_exact(const Stress3& s, const VelocityGradient3& L, double dt);
+
+template <class Law>
+Stress3 jaumann_step(const Stress3& s, const VelocityGradient3& L, double dt,
+                     RotationScheme scheme, Law&& law) {
+  const Strain3 de = strain_rate(L) * dt;
+  if (scheme == RotationScheme::Explicit) return law(rotate_explicit(s, L, dt), de);
+  const Stress3 half = rotate_exact(s, L, 0.5 * dt);
+  return rotate_exact(law(half, de), L, 0.5 * dt);
+}
 
 // One step of one particle: law(stress, strain_increment) -> new stress is the pointwise
 // constitutive update (linear_elastic_update, drucker_prager_update(...).stress, the

@@ -39,4 +39,14 @@ Stress2 linear_elastic_update(const ElasticModuli& m, const Stress2& s, const St
   return s + hooke_increment(m, de);
 }
 
+Stress3 hooke_increment(const ElasticModuli& m, const Strain3& de_in) {
+  const Strain3 de = clamp_increment(de_in);
+  const double lt = m.lambda * (de.xx + de.yy + de.zz), g2 = 2.0 * m.G;
+  return {lt + g2 * de.xx, lt + g2 * de.yy, lt + g2 * de.zz, g2 * de.xy, g2 * de.xz, g2 * de.yz};
+}
+
+Stress3 linear_elastic_update(const ElasticModuli& m, const Stress3& s, const Strain3& de) {
+  return s + hooke_increment(m, de);
+}
+
 }  // namespace sph::physics

@@ -6,11 +6,12 @@
 //   d syy = lambda d exx + (lambda + 2G) d eyy
 //   d szz = lambda (d exx + d eyy)                 (plane strain: d ezz = 0, szz is kept)
 //   d sxy = 2G d exy = G d gamma_xy
+// and in 3D the full isotropic law d sigma = lambda tr(d eps) I + 2G d eps.
 //
 // Misprints corrected: eqs. 2.70 and 2.71 print mu in the off-diagonal normal terms, where the
 // isotropic stiffness of eq. 2.67 has lambda; and eq. 2.71's matrix has the shear modulus in
 // the wrong column (it multiplies gamma_xy, not exx/eyy). The form above follows eq. 2.67.
-#include "sph/physics/stress2.h"
+#include "sph/physics/stress3.h"
 
 namespace sph::physics {
 
@@ -31,5 +32,7 @@ ElasticModuli elastic_moduli_from_bulk(double bulk, double poisson);
 Stress2 hooke_increment(const ElasticModuli& m, const Strain2& de);
 // sigma + C : d eps; the EP = 1 law for jaumann_step.
 Stress2 linear_elastic_update(const ElasticModuli& m, const Stress2& s, const Strain2& de);
+Stress3 hooke_increment(const ElasticModuli& m, const Strain3& de);
+Stress3 linear_elastic_update(const ElasticModuli& m, const Stress3& s, const Strain3& de);
 
 }  // namespace sph::physics

@@ -52,28 +52,29 @@ double bracketed_root(F&& f, double a, double b, double fa, double fb, double xt
   return c;
 }
 
+template <class S>
 struct PointState {
   double p;        // compression positive
-  Stress2 dev;     // deviator
+  S dev;           // deviator
   double pc;
   double v;        // specific volume 1 + e
 };
 
 // One backward-Euler sub-increment; returns true if plastic.
-bool sub_increment(const CamClay& m, PointState& st, const Strain2& de, double& eq_plastic,
-                   double& vol_plastic) {
+template <class S>
+bool sub_increment(const CamClay& m, PointState<S>& st, const StrainOfStress<S>& de,
+                   double& eq_plastic, double& vol_plastic) {
   const double v = st.v;
   const double a = v / m.kappa;
   const double b = v / (m.lambda - m.kappa);
   const double deps_v = -trace(de);   // compaction positive
-  const double third = trace(de) / 3.0;
-  const Stress2 dd{de.xx - third, de.yy - third, -third, de.xy};
+  const S dd = strain_deviator(de);
   const ElasticModuli el = elastic_moduli_from_bulk(a * st.p, m.poisson);
   const double G = el.G;
 
   const double p_tr = clamp(st.p * std::exp(clamp(a * deps_v, -kMaxExponent, kMaxExponent)),
                             m.p_min, m.p_max);
-  const Stress2 s_tr = st.dev + dd * (2.0 * G);
+  const S s_tr = st.dev + dd * (2.0 * G);
   const double q_tr = std::sqrt(1.5 * contract(s_tr));
   const double pc_n = st.pc;
   const double M2 = m.M * m.M;
@@ -122,7 +123,7 @@ bool sub_increment(const CamClay& m, PointState& st, const Strain2& de, double& 
   p = clamp(p, m.p_min, m.p_max);
   pc = clamp(pc, m.p_min, m.p_max);
   const double q = std::sqrt(std::max(0.0, M2 * p * (pc - p)));
-  const Stress2 dev = q_tr > 0.0 ? s_tr * std::min(1.0, q / q_tr) : Stress2{};
+  const S dev = q_tr > 0.0 ? s_tr * std::min(1.0, q / q_tr) : S{};
   eq_plastic += std::sqrt(2.0 / 3.0 * contract((s_tr - dev) * (1.0 / (2.0 * G))));
   vol_plastic += x;
   st.dev = dev;
@@ -158,10 +159,16 @@ CamClayState cam_clay_initial_state(double p0, double ocr, double e0) {
   return s;
 }
 
-double cam_clay_yield(const CamClay& m, const Stress2& s, double pc) {
+namespace {
+template <class S>
+double yield_of(const CamClay& m, const S& s, double pc) {
   const double q = von_mises_q(s), p = pressure(s);
   return q * q + m.M * m.M * p * (p - pc);
 }
+}  // namespace
+
+double cam_clay_yield(const CamClay& m, const Stress2& s, double pc) { return yield_of(m, s, pc); }
+double cam_clay_yield(const CamClay& m, const Stress3& s, double pc) { return yield_of(m, s, pc); }
 
 double cam_clay_bulk_modulus(const CamClay& m, double p, double e) {
   return (1.0 + e) * std::max(p, m.p_min) / m.kappa;
@@ -171,29 +178,32 @@ double cam_clay_undrained_critical_p(const CamClay& m, double p0, double pc0) {
   return p0 * std::pow(pc0 / (2.0 * p0), (m.lambda - m.kappa) / m.lambda);
 }
 
-CamClayResult modified_cam_clay_update(const CamClay& m, const CamClayState& in,
-                                       const Strain2& de_in) {
-  const Strain2 de = clamp_increment(de_in);
-  PointState st;
+namespace {
+
+template <class S>
+CamClayResultOf<S> update(const CamClay& m, const CamClayStateOf<S>& in,
+                          const StrainOfStress<S>& de_in) {
+  using E = StrainOfStress<S>;
+  const E de = clamp_increment(de_in);
+  PointState<S> st;
   st.p = clamp(pressure(in.stress), m.p_min, m.p_max);
   st.dev = deviator(in.stress);
-  if (!finite(st.dev)) st.dev = Stress2{};
+  if (!finite(st.dev)) st.dev = S{};
   st.pc = clamp(in.pc, m.p_min, m.p_max);
   st.v = clamp(1.0 + in.e, 1e-3, 1e3);
 
   // Sub-increments: each changes ln p elastically, and q/p, by about substep_size at most.
   const double a = st.v / m.kappa;
-  const double third = trace(de) / 3.0;
-  const Stress2 dd{de.xx - third, de.yy - third, -third, de.xy};
+  const S dd = strain_deviator(de);
   const double G_over_p =
       elastic_moduli_from_bulk(a, m.poisson).G;   // G / p for K = v p / kappa
   const double size = std::max(a * std::fabs(trace(de)),
                                3.0 * G_over_p * std::sqrt(2.0 / 3.0 * contract(dd)));
   const double nreal = std::ceil(size / m.substep_size);
   const int n = static_cast<int>(clamp(nreal, 1.0, static_cast<double>(m.max_substeps)));
-  const Strain2 sub = de * (1.0 / n);
+  const E sub = de * (1.0 / n);
 
-  CamClayResult r;
+  CamClayResultOf<S> r;
   for (int k = 0; k < n; ++k)
     r.plastic |= sub_increment(m, st, sub, r.plastic_shear, r.plastic_volumetric);
   r.substeps = n;
@@ -201,6 +211,18 @@ CamClayResult modified_cam_clay_update(const CamClay& m, const CamClayState& in,
   r.state.pc = st.pc;
   r.state.e = st.v - 1.0;
   return r;
+}
+
+}  // namespace
+
+CamClayResult modified_cam_clay_update(const CamClay& m, const CamClayState& in,
+                                       const Strain2& de) {
+  return update(m, in, de);
+}
+CamClayResultOf<Stress3> modified_cam_clay_update(const CamClay& m,
+                                                  const CamClayStateOf<Stress3>& in,
+                                                  const Strain3& de) {
+  return update(m, in, de);
 }
 
 }  // namespace sph::physics

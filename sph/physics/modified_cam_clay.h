@@ -28,7 +28,8 @@
 // Lambda = (lambda - kappa) / lambda, q_f = M p_f.
 // p and p_c are kept within [p_min, p_max] (p' -> 0 has no stiffness: p_min is the floor the
 // law restarts from), so no input gives NaN.
-#include "sph/physics/stress2.h"
+// 3D: the same update on the full tensor (Stress3); the 2D one is its plane-strain case.
+#include "sph/physics/stress3.h"
 
 namespace sph::physics {
 
@@ -43,11 +44,13 @@ struct CamClay {
   double substep_size = 0.1;  // largest change of ln p or q/p per sub-increment
 };
 
-struct CamClayState {
-  Stress2 stress;             // effective Cauchy stress, tension positive
+template <class S>
+struct CamClayStateOf {
+  S stress;                   // effective Cauchy stress, tension positive
   double pc = 0.0;            // preconsolidation pressure p_c [Pa]
   double e = 1.0;             // void ratio
 };
+using CamClayState = CamClayStateOf<Stress2>;
 
 // Throws std::invalid_argument unless 0 < kappa < lambda, M > 0, -1 < nu < 0.5.
 CamClay make_cam_clay(double lambda, double kappa, double M, double poisson);
@@ -56,20 +59,26 @@ CamClayState cam_clay_initial_state(double p0, double ocr, double e0);
 
 // f = q^2 + M^2 p (p - p_c) [Pa^2]; yield_ratio = f / (M p_c)^2 is dimensionless.
 double cam_clay_yield(const CamClay& m, const Stress2& s, double pc);
+double cam_clay_yield(const CamClay& m, const Stress3& s, double pc);
 // K = (1 + e) p / kappa (p floored at p_min).
 double cam_clay_bulk_modulus(const CamClay& m, double p, double e);
 // Undrained critical state from an isotropic start: p_f = p0 (p_c0 / (2 p0))^Lambda.
 double cam_clay_undrained_critical_p(const CamClay& m, double p0, double pc0);
 
-struct CamClayResult {
-  CamClayState state;
+template <class S>
+struct CamClayResultOf {
+  CamClayStateOf<S> state;
   bool plastic = false;
   int substeps = 0;
   double plastic_shear = 0.0;        // equivalent deviatoric plastic strain increment
   double plastic_volumetric = 0.0;   // d eps_v^p, compaction positive
 };
+using CamClayResult = CamClayResultOf<Stress2>;
 
 CamClayResult modified_cam_clay_update(const CamClay& m, const CamClayState& in,
                                        const Strain2& de);
+CamClayResultOf<Stress3> modified_cam_clay_update(const CamClay& m,
+                                                  const CamClayStateOf<Stress3>& in,
+                                                  const Strain3& de);
 
 }  // namespace sph::physics

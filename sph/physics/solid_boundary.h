@@ -13,9 +13,12 @@
 // with a homogeneous velocity field (the shear box of book Fig. 4.28) thus carries the
 // homogeneous stress of that deformation and drags the material through the stress term of
 // eq. 2.59; a fixed wall picks up the stress of the material pressing on it.
+//
+// 3D (z vertical, the section's y axis): pnbf 1 fixes x, 2 fixes z, 3 fixes all three
+// components; y (across the extruded section) is free unless pnbf is 3.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
 
@@ -23,8 +26,11 @@ namespace sph::physics {
 
 // v_out = v for material particles; the presented velocity above for boundary particles,
 // from their prescribed velocity v_prescribed.
-void boundary_presented_velocity(const ParticleSet& s, const neighbors::PairList& pairs,
-                                 const std::vector<double>& rho, const std::vector<Vec2>& v,
-                                 const std::vector<Vec2>& v_prescribed, std::vector<Vec2>& v_out);
+template <int D>
+void boundary_presented_velocity(const ParticleSetOf<D>& s,
+                                 const neighbors::PairListOf<Vec<D>>& pairs,
+                                 const std::vector<double>& rho, const std::vector<Vec<D>>& v,
+                                 const std::vector<Vec<D>>& v_prescribed,
+                                 std::vector<Vec<D>>& v_out);
 
 }  // namespace sph::physics

@@ -4,27 +4,50 @@
 
 namespace sph::physics {
 
-void add_stress_divergence(const neighbors::PairList& pairs, const std::vector<double>& m,
+template <class V>
+void add_stress_divergence(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
                            const std::vector<double>& rho, const StressFields& st,
-                           const std::vector<char>& active, std::vector<Vec2>& acc) {
+                           const std::vector<char>& active, std::vector<V>& acc) {
   const int n = pairs.size();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     const double ri2 = 1.0 / (rho[i] * rho[i]);
     const double axx = st.sxx[i] * ri2, ayy = st.syy[i] * ri2, axy = st.sxy[i] * ri2;
-    Vec2 a;
-    for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-      const int j = pairs.j[k];
-      const double rj2 = 1.0 / (rho[j] * rho[j]);
-      const double txx = axx + st.sxx[j] * rj2, tyy = ayy + st.syy[j] * rj2,
-                   txy = axy + st.sxy[j] * rj2;
-      const Vec2 g = pairs.gradW[k];
-      a.x += m[j] * (txx * g.x + txy * g.y);
-      a.y += m[j] * (txy * g.x + tyy * g.y);
+    V a;
+    if constexpr (V::kDim == 2) {
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        const double rj2 = 1.0 / (rho[j] * rho[j]);
+        const double txx = axx + st.sxx[j] * rj2, tyy = ayy + st.syy[j] * rj2,
+                     txy = axy + st.sxy[j] * rj2;
+        const V g = pairs.gradW[k];
+        a.x += m[j] * (txx * g.x + txy * g.y);
+        a.y += m[j] * (txy * g.x + tyy * g.y);
+      }
+    } else {
+      const double azz = st.szz[i] * ri2, axz = st.sxz[i] * ri2, ayz = st.syz[i] * ri2;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        const double rj2 = 1.0 / (rho[j] * rho[j]);
+        const double txx = axx + st.sxx[j] * rj2, tyy = ayy + st.syy[j] * rj2,
+                     tzz = azz + st.szz[j] * rj2, txy = axy + st.sxy[j] * rj2,
+                     txz = axz + st.sxz[j] * rj2, tyz = ayz + st.syz[j] * rj2;
+        const V g = pairs.gradW[k];
+        a.x += m[j] * (txx * g.x + txy * g.y + txz * g.z);
+        a.y += m[j] * (txy * g.x + tyy * g.y + tyz * g.z);
+        a.z += m[j] * (txz * g.x + tyz * g.y + tzz * g.z);
+      }
     }
     acc[i] = acc[i] + a;
   }
 }
+
+template void add_stress_divergence(const neighbors::PairListOf<Vec2>&, const std::vector<double>&,
+                                    const std::vector<double>&, const StressFields&,
+                                    const std::vector<char>&, std::vector<Vec2>&);
+template void add_stress_divergence(const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
+                                    const std::vector<double>&, const StressFields&,
+                                    const std::vector<char>&, std::vector<Vec3>&);
 
 }  // namespace sph::physics

@@ -10,10 +10,10 @@
 // (the gradient correction of Randles and Libersky 1996 / Bonet and Lok 1999), which makes
 // the gradient exact for a linear velocity field even where the support is truncated (the
 // outer rows of a boundary frame). B = I for a full support on a lattice. When B is nearly
-// singular (det B < 0.1: a particle with few neighbours) the plain sum is kept.
+// singular (det B < 0.1: a particle with few neighbours) the plain sum is kept. 2D and 3D.
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/physics/jaumann_rate.h"
 
@@ -22,5 +22,8 @@ namespace sph::physics {
 void velocity_gradient(const neighbors::PairList& pairs, const std::vector<double>& m,
                        const std::vector<double>& rho, const std::vector<Vec2>& v,
                        const std::vector<char>& corrected, std::vector<VelocityGradient>& L);
+void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<double>& m,
+                       const std::vector<double>& rho, const std::vector<Vec3>& v,
+                       const std::vector<char>& corrected, std::vector<VelocityGradient3>& L);
 
 }  // namespace sph::physics

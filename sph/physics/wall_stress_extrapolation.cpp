@@ -4,8 +4,9 @@
 
 namespace sph::physics {
 
-void extrapolate_wall_stress(ParticleSet& s, const neighbors::PairList& pl,
-                             const std::vector<double>& rho, Vec2 g,
+template <int D>
+void extrapolate_wall_stress(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl,
+                             const std::vector<double>& rho, Vec<D> g,
                              const std::vector<char>& extrapolate) {
   StressFields& st = s.stress;
   const bool mcc = !st.pc.empty();
@@ -15,6 +16,7 @@ void extrapolate_wall_stress(ParticleSet& s, const neighbors::PairList& pl,
   for (int w = 0; w < n; ++w) {
     if (!extrapolate[w]) continue;
     double sw = 0.0, xx = 0.0, yy = 0.0, zz = 0.0, xy = 0.0, pc = 0.0, e = 0.0;
+    double xz = 0.0, yz = 0.0;
     for (int k = pl.offset[w]; k < pl.offset[w + 1]; ++k) {
       const int f = pl.j[k];
       if (s.is_boundary(f)) continue;
@@ -25,6 +27,10 @@ void extrapolate_wall_stress(ParticleSet& s, const neighbors::PairList& pl,
       yy += a * (st.syy[f] - head);
       zz += a * (st.szz[f] - head);
       xy += a * st.sxy[f];
+      if constexpr (D == 3) {
+        xz += a * st.sxz[f];
+        yz += a * st.syz[f];
+      }
       if (mcc) {
         pc += a * st.pc[f];
         e += a * st.void_ratio[f];
@@ -35,14 +41,26 @@ void extrapolate_wall_stress(ParticleSet& s, const neighbors::PairList& pl,
       st.syy[w] = yy / sw;
       st.szz[w] = zz / sw;
       st.sxy[w] = xy / sw;
+      if constexpr (D == 3) {
+        st.sxz[w] = xz / sw;
+        st.syz[w] = yz / sw;
+      }
       if (mcc) {
         st.pc[w] = pc / sw;
         st.void_ratio[w] = e / sw;
       }
     } else {
       st.sxx[w] = st.syy[w] = st.szz[w] = st.sxy[w] = 0.0;
+      if constexpr (D == 3) st.sxz[w] = st.syz[w] = 0.0;
     }
   }
 }
+
+template void extrapolate_wall_stress(ParticleSetOf<2>&, const neighbors::PairListOf<Vec2>&,
+                                      const std::vector<double>&, Vec2,
+                                      const std::vector<char>&);
+template void extrapolate_wall_stress(ParticleSetOf<3>&, const neighbors::PairListOf<Vec3>&,
+                                      const std::vector<double>&, Vec3,
+                                      const std::vector<char>&);
 
 }  // namespace sph::physics

@@ -17,16 +17,18 @@
 // material (solid_boundary.h).
 #include <vector>
 
-#include "sph/core/vec2.h"
+#include "sph/core/vec.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
 
 namespace sph::physics {
 
 // Sets the stress (and, for Cam-Clay, pc and the void ratio: the neighbours' averages) of every
-// boundary particle i with extrapolate[i] != 0; rho is the density the terms see.
-void extrapolate_wall_stress(ParticleSet& s, const neighbors::PairList& pairs,
-                             const std::vector<double>& rho, Vec2 g,
+// boundary particle i with extrapolate[i] != 0; rho is the density the terms see. 2D and 3D
+// (3D: the shear components xz and yz are averaged like xy).
+template <int D>
+void extrapolate_wall_stress(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
+                             const std::vector<double>& rho, Vec<D> g,
                              const std::vector<char>& extrapolate);
 
 }  // namespace sph::physics

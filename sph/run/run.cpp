@@ -53,7 +53,8 @@ void check_finite(const ParticleSetOf<D>& s, long step, double time) {
     else if (s.has_pressure() && !std::isfinite(s.p[i])) { bad = i; what = "pressure"; }
     else if (s.has_stress() &&
              !(std::isfinite(s.stress.sxx[i]) && std::isfinite(s.stress.syy[i]) &&
-               std::isfinite(s.stress.szz[i]) && std::isfinite(s.stress.sxy[i]))) {
+               std::isfinite(s.stress.szz[i]) && std::isfinite(s.stress.sxy[i]) &&
+               (D == 2 || (std::isfinite(s.stress.sxz[i]) && std::isfinite(s.stress.syz[i]))))) {
       bad = i;
       what = "stress";
     }

@@ -10,6 +10,7 @@
 #include "sph/physics/continuity_rate.h"
 #include "sph/physics/density_summation.h"
 #include "sph/physics/solid_boundary.h"
+#include "sph/physics/stress_fields.h"
 #include "sph/physics/stress_divergence.h"
 #include "sph/physics/velocity_gradient.h"
 #include "sph/physics/wall_stress_extrapolation.h"
@@ -21,7 +22,8 @@ namespace {
 
 // The densities the terms see: the boundary at rho0 (its summation is truncated outward),
 // the material never below 1e-3 rho0 (a particle torn loose keeps a finite 1/rho^2).
-void effective_density(const ParticleSet& s, double rho0, std::vector<double>& rho) {
+template <int D>
+void effective_density(const ParticleSetOf<D>& s, double rho0, std::vector<double>& rho) {
   rho.resize(s.size());
   for (int i = 0; i < s.size(); ++i)
     rho[i] = s.is_boundary(i) ? rho0 : std::max(s.rho[i], 1e-3 * rho0);
@@ -29,12 +31,13 @@ void effective_density(const ParticleSet& s, double rho0, std::vector<double>& r
 
 }  // namespace
 
-SolidExplicit::SolidExplicit(const Parameters& p, const kernels::Kernel2& kernel)
+template <int D>
+SolidExplicitOf<D>::SolidExplicitOf(const Parameters& p, const kernels::Kernel<D>& kernel)
     : p_(p),
       kernel_(kernel),
       h_(p.smoothing_length),
       dx_(p.spacing),
-      g_(p.gravity()),
+      g_(p.gravity<D>()),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing) {
   if (!is_elastoplastic(p.mode)) throw std::logic_error("solid scheme needs an EP mode");
   try {
@@ -53,10 +56,11 @@ SolidExplicit::SolidExplicit(const Parameters& p, const kernels::Kernel2& kernel
   av_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
   as_.epsilon = p.artificial_stress;
   as_.W_dp = std::visit([&](const auto& k) { return k.W(p.spacing); }, kernel_);
-  gauge_force_.assign(p.gauges.size(), Vec2{});
+  gauge_force_.assign(p.gauges.size(), V{});
 }
 
-std::vector<std::string> SolidExplicit::terms() const {
+template <int D>
+std::vector<std::string> SolidExplicitOf<D>::terms() const {
   std::vector<std::string> t;
   const char* cont[] = {"", "density summation (2.51)", "normalised density summation (2.52)",
                         "continuity, rate form (2.55)"};
@@ -95,12 +99,14 @@ std::vector<std::string> SolidExplicit::terms() const {
   return t;
 }
 
-void SolidExplicit::build_pairs(const ParticleSet& s) {
+template <int D>
+void SolidExplicitOf<D>::build_pairs(const Particles& s) {
   verlet_.update(s.x);
   neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
 }
 
-void SolidExplicit::prepare(ParticleSet& s) {
+template <int D>
+void SolidExplicitOf<D>::prepare(Particles& s) {
   if (!s.has_stress()) throw std::logic_error("solid scheme needs the stress fields");
   if (s.has_pressure()) throw std::logic_error("solid scheme: a pressure field is allocated");
   if (p_.mode == Mode::CamClay && (s.stress.pc.empty() || s.stress.void_ratio.empty()))
@@ -134,7 +140,8 @@ void SolidExplicit::prepare(ParticleSet& s) {
   acceleration(s);
 }
 
-void SolidExplicit::update_wave_speed(const ParticleSet& s) {
+template <int D>
+void SolidExplicitOf<D>::update_wave_speed(const Particles& s) {
   const int n = s.size();
   c_.assign(n, 0.0);
   double cmax = 0.0;
@@ -144,8 +151,7 @@ void SolidExplicit::update_wave_speed(const ParticleSet& s) {
     cmax = c;
   } else {
     for (int i = 0; i < n; ++i) {
-      const physics::Stress2 st{s.stress.sxx[i], s.stress.syy[i], s.stress.szz[i],
-                                s.stress.sxy[i]};
+      const Stress st = physics::stress_at<D>(s.stress, i);
       const double K = physics::cam_clay_bulk_modulus(cc_, physics::pressure(st),
                                                       s.stress.void_ratio[i]);
       const physics::ElasticModuli el = physics::elastic_moduli_from_bulk(K, cc_.poisson);
@@ -156,7 +162,8 @@ void SolidExplicit::update_wave_speed(const ParticleSet& s) {
   c_max_ = cmax;
 }
 
-StepBound SolidExplicit::stable_step(const ParticleSet& s) const {
+template <int D>
+StepBound SolidExplicitOf<D>::stable_step(const Particles& s) const {
   double vmax = 0.0;
   for (int i = 0; i < s.size(); ++i) vmax = std::max(vmax, norm(s.v[i]));
   BoundInput in;
@@ -169,7 +176,8 @@ StepBound SolidExplicit::stable_step(const ParticleSet& s) const {
   return b;
 }
 
-void SolidExplicit::update_density(ParticleSet& s, double dt) {
+template <int D>
+void SolidExplicitOf<D>::update_density(Particles& s, double dt) {
   switch (p_.continuity) {
     case 2: {
       std::vector<double> out;
@@ -195,7 +203,8 @@ void SolidExplicit::update_density(ParticleSet& s, double dt) {
   effective_density(s, p_.density, rho_eff_);
 }
 
-void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report) {
+template <int D>
+void SolidExplicitOf<D>::update_stress(Particles& s, double dt, StepReport& report) {
   if (p_.gradient_correction) {
     corrected_.assign(s.size(), 1);
     physics::velocity_gradient(pairs_, s.m, rho_eff_, v_seen_, corrected_, L_);
@@ -209,34 +218,34 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
 #pragma omp parallel for schedule(static) reduction(+ : plastic) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (extrapolated_[i]) continue;  // set from the material below
-    const physics::Stress2 s0{st.sxx[i], st.syy[i], st.szz[i], st.sxy[i]};
-    const physics::VelocityGradient& L = L_[i];
-    physics::Stress2 s1;
+    const Stress s0 = physics::stress_at<D>(st, i);
+    const physics::VelocityGradientOf<D>& L = L_[i];
+    Stress s1;
     double dplastic = 0.0;
     bool yielded = false;
     if (mode == Mode::Elastic) {
       s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const physics::Stress2& a, const physics::Strain2& de) {
+                                 [&](const Stress& a, const Strain& de) {
                                    return physics::linear_elastic_update(elastic_, a, de);
                                  });
     } else if (mode == Mode::DruckerPrager) {
       s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const physics::Stress2& a, const physics::Strain2& de) {
-                                   const physics::DPResult r =
+                                 [&](const Stress& a, const Strain& de) {
+                                   const physics::DPResultOf<Stress> r =
                                        physics::drucker_prager_update(dp_, a, de);
                                    dplastic = r.plastic_shear;
                                    yielded = r.kind != physics::DPReturn::Elastic;
                                    return r.stress;
                                  });
     } else {
-      physics::CamClayState cs;
+      physics::CamClayStateOf<Stress> cs;
       cs.pc = st.pc[i];
       cs.e = st.void_ratio[i];
       s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const physics::Stress2& a, const physics::Strain2& de) {
-                                   physics::CamClayState in = cs;
+                                 [&](const Stress& a, const Strain& de) {
+                                   physics::CamClayStateOf<Stress> in = cs;
                                    in.stress = a;
-                                   const physics::CamClayResult r =
+                                   const physics::CamClayResultOf<Stress> r =
                                        physics::modified_cam_clay_update(cc_, in, de);
                                    cs = r.state;
                                    dplastic = r.plastic_shear;
@@ -247,14 +256,8 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
       st.void_ratio[i] = cs.e;
     }
     if (!physics::finite(s1)) s1 = s0;   // never reached by the laws; keeps NaN out regardless
-    st.sxx[i] = s1.xx;
-    st.syy[i] = s1.yy;
-    st.szz[i] = s1.zz;
-    st.sxy[i] = s1.xy;
-    const physics::Strain2 de = physics::strain_rate(L) * dt;
-    st.exx[i] += de.xx;
-    st.eyy[i] += de.yy;
-    st.exy[i] += de.xy;
+    physics::store_stress(st, i, s1);
+    physics::add_strain(st, i, physics::strain_rate(L) * dt);
     st.plastic_strain[i] += dplastic;
     plastic += yielded;
   }
@@ -262,9 +265,10 @@ void SolidExplicit::update_stress(ParticleSet& s, double dt, StepReport& report)
   if (extrapolate_) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
 }
 
-void SolidExplicit::acceleration(ParticleSet& s) {
+template <int D>
+void SolidExplicitOf<D>::acceleration(Particles& s) {
   const int n = s.size();
-  acc_.assign(n, Vec2{});
+  acc_.assign(n, V{});
   physics::add_stress_divergence(pairs_, s.m, rho_eff_, s.stress, active_, acc_);
   if (av_.a > 0 || av_.b > 0)
     physics::add_monaghan_viscosity(av_, pairs_, s.m, rho_eff_, v_seen_, c_, active_, acc_);
@@ -281,7 +285,7 @@ void SolidExplicit::acceleration(ParticleSet& s) {
   // Force of the material on each gauge: minus the stress and viscous pair forces the gauge's
   // particles exert on their material neighbours [N/m].
   if (!gauge_force_.empty()) {
-    for (auto& f : gauge_force_) f = Vec2{};
+    for (auto& f : gauge_force_) f = V{};
     const StressFields& st = s.stress;
     for (int i = 0; i < n; ++i) {
       if (!active_[i]) continue;
@@ -296,16 +300,26 @@ void SolidExplicit::acceleration(ParticleSet& s) {
         const double txx = st.sxx[i] * ri2 + st.sxx[j] * rj2 - pi;
         const double tyy = st.syy[i] * ri2 + st.syy[j] * rj2 - pi;
         const double txy = st.sxy[i] * ri2 + st.sxy[j] * rj2;
-        const Vec2 g = pairs_.gradW[k];
-        const Vec2 f{txx * g.x + txy * g.y, txy * g.x + tyy * g.y};
+        const V g = pairs_.gradW[k];
+        V f;
+        if constexpr (D == 2) {
+          f = {txx * g.x + txy * g.y, txy * g.x + tyy * g.y};
+        } else {
+          const double tzz = st.szz[i] * ri2 + st.szz[j] * rj2 - pi;
+          const double txz = st.sxz[i] * ri2 + st.sxz[j] * rj2;
+          const double tyz = st.syz[i] * ri2 + st.syz[j] * rj2;
+          f = {txx * g.x + txy * g.y + txz * g.z, txy * g.x + tyy * g.y + tyz * g.z,
+               txz * g.x + tyz * g.y + tzz * g.z};
+        }
         gauge_force_[s.gauge[j] - 1] = gauge_force_[s.gauge[j] - 1] - f * (s.m[i] * s.m[j]);
       }
     }
   }
 }
 
-void SolidExplicit::advance(ParticleSet& s, double dt, long step, double time,
-                            StepReport& report) {
+template <int D>
+void SolidExplicitOf<D>::advance(Particles& s, double dt, long step, double time,
+                                 StepReport& report) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("solid scheme: prepare first");
   // Kick and drift (2.122, 2.121).
@@ -330,10 +344,12 @@ void SolidExplicit::advance(ParticleSet& s, double dt, long step, double time,
     else s.v[i] = v_seen_[i];
   }
   for (int i = 0; i < n; ++i)
-    if (active_[i] && !(std::isfinite(s.rho[i]) && std::isfinite(acc_[i].x) &&
-                        std::isfinite(acc_[i].y)))
+    if (active_[i] && !(std::isfinite(s.rho[i]) && sph::finite(acc_[i])))
       throw NumericalError(step, time + dt, s.id[i],
                            "non-finite density or acceleration in the solid scheme");
 }
+
+template class SolidExplicitOf<2>;
+template class SolidExplicitOf<3>;
 
 }  // namespace sph::schemes

@@ -13,6 +13,7 @@
 // modified_cam_clay); the law is chosen once per step, never per particle. Boundary particles
 // follow sph/physics/solid_boundary.h; walls at rest take their stress from the material
 // (sph/physics/wall_stress_extrapolation.h). No pressure field and no pressure solve exist here.
+// One code for D = 2 (plane strain, the book's) and D = 3 (the full stress tensor, z vertical).
 #include <memory>
 #include <vector>
 
@@ -30,49 +31,59 @@
 
 namespace sph::schemes {
 
-class SolidExplicit : public Scheme {
+template <int D>
+class SolidExplicitOf : public SchemeOf<D> {
  public:
+  using V = Vec<D>;
+  using Particles = ParticleSetOf<D>;
+  using Stress = physics::StressOf<D>;
+  using Strain = physics::StrainOf<D>;
   // Throws InputError when the material constants do not make a valid law.
-  SolidExplicit(const Parameters& p, const kernels::Kernel2& kernel);
+  SolidExplicitOf(const Parameters& p, const kernels::Kernel<D>& kernel);
   std::string name() const override { return "explicit solid, velocity Verlet (book 2.4, 2.121-2.124)"; }
   std::vector<std::string> terms() const override;
-  void prepare(ParticleSet& s) override;
-  StepBound stable_step(const ParticleSet& s) const override;
-  void advance(ParticleSet& s, double dt, long step, double time, StepReport& report) override;
-  const std::vector<Vec2>& gauge_forces() const override { return gauge_force_; }
+  void prepare(Particles& s) override;
+  StepBound stable_step(const Particles& s) const override;
+  void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
+  const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
   // The elastic P-wave speed sqrt((K + 4G/3) / rho) [m/s] of the largest stiffness present.
   double wave_speed() const { return c_max_; }
 
  private:
-  void build_pairs(const ParticleSet& s);
-  void update_density(ParticleSet& s, double dt);
-  void update_stress(ParticleSet& s, double dt, StepReport& report);
-  void update_wave_speed(const ParticleSet& s);
-  void acceleration(ParticleSet& s);
+  void build_pairs(const Particles& s);
+  void update_density(Particles& s, double dt);
+  void update_stress(Particles& s, double dt, StepReport& report);
+  void update_wave_speed(const Particles& s);
+  void acceleration(Particles& s);
 
   Parameters p_;
-  kernels::Kernel2 kernel_;
+  kernels::Kernel<D> kernel_;
   double h_, dx_;
-  Vec2 g_;
+  V g_;
   physics::ElasticModuli elastic_;
   physics::DruckerPrager dp_;
   physics::CamClay cc_;
   physics::MonaghanViscosity av_;
   physics::ArtificialStress as_;
   physics::RotationScheme rotation_ = physics::RotationScheme::Strang;
-  neighbors::VerletList verlet_;
-  neighbors::PairList pairs_;
+  neighbors::VerletListOf<V> verlet_;
+  neighbors::PairListOf<V> pairs_;
   std::vector<char> active_, boundary_, corrected_;   // material particles; boundary particles
   std::vector<char> extrapolated_;                    // walls whose stress is extrapolated
   bool extrapolate_ = false;                          // some are
-  std::vector<Vec2> v_prescribed_, v_seen_, acc_, xn_;
+  std::vector<V> v_prescribed_, v_seen_, acc_, xn_;
   std::vector<double> rho_eff_, drho_, c_;
-  std::vector<physics::VelocityGradient> L_;
-  std::vector<physics::StressTerm2> R_;
-  std::vector<Vec2> gauge_force_;
+  std::vector<physics::VelocityGradientOf<D>> L_;
+  std::vector<physics::ArtificialStressTerm<D>> R_;
+  std::vector<V> gauge_force_;
   double c_max_ = 0.0;
   double max_acc_ = 0.0;
 };
+
+using SolidExplicit = SolidExplicitOf<2>;
+using SolidExplicit3 = SolidExplicitOf<3>;
+extern template class SolidExplicitOf<2>;
+extern template class SolidExplicitOf<3>;
 
 }  // namespace sph::schemes

@@ -11,8 +11,8 @@
 #    of the issue; measured 0.68 % and 1.18 %);
 #  - force gauges in 3D (FORCE.DAT fx fy fz [N]) against hydrostatics;
 #  - ParaView output (--vtk): MOVE.pvd and one .vtu per frame with every particle;
-#  - bad input: dimension 4, a 3D scene without width, gravity of the wrong dimension, a 3D
-#    soil run, a 2D 1.dat under NDIM 3: each refused with file, line and field, nothing written.
+#  - bad input: dimension 4, a 3D scene without width, gravity of the wrong dimension, and
+#    a 2D 1.dat under NDIM 3: each refused with file, line and field, nothing written.
 set -eu
 B=$1; S=$2
 . "$S/bench/common.sh"
@@ -76,9 +76,6 @@ sed 's/^gravity 0 0 -9.8/gravity 0 -9.8/' "$S/data/tank-3d/scene.txt" > "$W/g2.t
 refuse g2 "gravity.*three components"
 sed 's/^gravity 0 -9.8/gravity 0 0 -9.8/' "$S/data/hydrostatic/scene.txt" > "$W/g3.txt"
 refuse g3 "gravity.*dimension 3"
-sed -e 's/^mode water/mode elastic\nyoung 1e6\npoisson 0.3/' -e '/^scheme/d' -e '/^viscosity/d' \
-  "$S/data/tank-3d/scene.txt" > "$W/solid3.txt"
-refuse solid3 "dimension.*elasto-plastic modes are 2D"
 # A 2D 1.dat under a 2.dat that says NDIM 3.
 mkdir -p "$W/mix"
 "$B/discretize" "$S/data/hydrostatic/scene.txt" -o "$W/mix" 2>/dev/null

@@ -120,16 +120,16 @@ TEST(ParametersFile, ThreeDimensionalWaterRoundTrips) {
   const sph::Parameters r = sph::io::read_parameters(dir.file("2.dat"));
   EXPECT_EQ(r.dimension, 3);
   EXPECT_EQ(r.gz, -9.81);
-  // The projection scheme and Bingham soil run in 3D; the elasto-plastic modes are 2D in this
-  // version: refused with NDIM.
+  // Every mode runs in 3D: the projection scheme, Bingham soil and the elasto-plastic laws.
   p.scheme = "projection";
   EXPECT_TRUE(sph::check_parameters(p).empty());
   p.mode = sph::Mode::Bingham;
   EXPECT_TRUE(sph::check_parameters(p).empty());
   p.mode = sph::Mode::Elastic;
+  p.young = 1e6;
+  p.poisson = 0.3;
   const auto problems = sph::check_parameters(p);
-  ASSERT_FALSE(problems.empty());
-  EXPECT_EQ(problems[0].rfind("NDIM", 0), 0u) << problems[0];
+  EXPECT_TRUE(problems.empty()) << problems[0];
 }
 
 TEST(ParametersFile, DefaultsForOmittedFieldsAndFortranNumbers) {
