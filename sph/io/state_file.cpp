@@ -105,11 +105,18 @@ void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
     os << "# run: kinetic_peak " << peak << "\n";
   }
   auto cols = columns_for<D>(mode);
+  // The solid scheme's end-of-step acceleration, when it has one (checkpoints, RESTART.DAT).
+  const bool with_a = static_cast<int>(s.a.size()) == s.size() && s.size() > 0;
+  const char* acc_names[] = {"ax", "ay", "az"};
   os << "# columns:";
   for (const auto& c : cols) os << ' ' << c.name;
+  if (with_a)
+    for (int d = 0; d < D; ++d) os << ' ' << acc_names[d];
   os << "\n";
   for (int i = 0; i < s.size(); ++i) {
     for (std::size_t k = 0; k < cols.size(); ++k) os << (k ? " " : "") << cols[k].get(s, i);
+    if (with_a)
+      for (int d = 0; d < D; ++d) os << ' ' << s.a[i][d];
     os << "\n";
   }
   f.commit();
@@ -173,12 +180,18 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
       throw InputError({path, 0, c.name},
                        c.name == "z" ? std::string("column missing: a 2D state file, but 2.dat says NDIM 3")
                                      : std::string("column missing (needed for this mode)"));
+  const char* acc_names[] = {"ax", "ay", "az"};
+  bool with_a = true;
+  for (int d = 0; d < D; ++d) with_a = with_a && where.count(acc_names[d]);
+  if (with_a) s.a.assign(n, Vec<D>{});
   for (int i = 0; i < n; ++i) {
     const Record& r = *rows[i];
     if (r.tokens.size() != names.size())
       file.fail(r, "", "expected " + std::to_string(names.size()) + " fields, found " +
                            std::to_string(r.tokens.size()));
     for (const Column<D>& c : cols) c.set(s, i, file.number(r, where[c.name], c.name));
+    if (with_a)
+      for (int d = 0; d < D; ++d) s.a[i][d] = file.number(r, where[acc_names[d]], acc_names[d]);
     if (!allow_fewer && s.id[i] != i + 1) file.fail(r, "id", "ids must run 1, 2, ... in order");
     if (allow_fewer && (s.id[i] < 1 || s.id[i] > expected_count || (i > 0 && s.id[i] <= s.id[i - 1])))
       file.fail(r, "id", "ids must increase and lie in 1 .. N (particles that left are missing)");

@@ -73,6 +73,7 @@ int ParticleSetOf<D>::remove(const std::vector<char>& gone) {
   compact(rho, gone);
   compact(p, gone);
   compact(free_surface, gone);
+  compact(a, gone);
   StressFields& s = stress;
   for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain,
                   &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz, &s.exz, &s.eyz})
@@ -84,7 +85,7 @@ template <int D>
 std::size_t ParticleSetOf<D>::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = b(id) + b(pmat) + b(pnbf) + b(layer) + b(gauge) + b(x) + b(v) +
-                      b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface);
+                      b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface) + b(a);
   const StressFields& s = stress;
   for (const auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy,
                         &s.plastic_strain, &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz,

@@ -48,6 +48,10 @@ struct ParticleSetOf {
   // Elasto-plastic modes
   StressFields stress;
   bool stress_allocated = false;
+  // The solid scheme's acceleration at the end of the last step (its velocity Verlet kicks with
+  // it first). Empty until the scheme sets it; checkpoints and RESTART.DAT carry it, so that a
+  // restart continues exactly where the unbroken run would be.
+  std::vector<V> a;
 
   int size() const { return static_cast<int>(x.size()); }
   bool is_boundary(int i) const { return pmat[i] == 0; }

@@ -138,6 +138,18 @@ void SolidExplicitOf<D>::prepare(Particles& s) {
   physics::boundary_presented_velocity(s, pairs_, rho_eff_, s.v, v_prescribed_, v_seen_);
   update_wave_speed(s);
   acceleration(s);
+  // A restart (RESTART.DAT, a checkpoint) carries the acceleration of the step it stopped
+  // after: that one saw the half-step velocities in its viscosity, which the state does not
+  // hold, so it is taken as saved and the run continues as the unbroken one would.
+  if (static_cast<int>(s.a.size()) == n) {
+    double amax = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (!active_[i]) continue;
+      acc_[i] = s.a[i];
+      amax = std::max(amax, norm(acc_[i] - g_));
+    }
+    max_acc_ = amax;
+  }
 }
 
 template <int D>
@@ -347,6 +359,7 @@ void SolidExplicitOf<D>::advance(Particles& s, double dt, long step, double time
     if (active_[i] && !(std::isfinite(s.rho[i]) && sph::finite(acc_[i])))
       throw NumericalError(step, time + dt, s.id[i],
                            "non-finite density or acceleration in the solid scheme");
+  s.a.assign(acc_.begin(), acc_.end());   // for checkpoints (see prepare)
 }
 
 template class SolidExplicitOf<2>;

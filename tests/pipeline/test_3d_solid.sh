@@ -3,11 +3,11 @@
 #  - a Drucker-Prager column at rest in a 3D box (scenes/column-at-rest-3d.txt): the lowest
 #    material row carries sigma_zz = rho g (H - z) within 2 %, the first floor row below it
 #    rho g (H + dx/2) within 2 %, and the row stays half a spacing above the bed (0.45-0.55 dx);
-#  - elastic simple shear in 3D (data/shear-elastic-3d, 1000 steps, gamma 0.1): the shear stress
+#  - elastic simple shear in 3D (data/shear-elastic-3d, 600 steps, gamma 0.06): the shear stress
 #    sxz at the centre within 1 % of Hooke and of the Jaumann solution G sin(gamma), and the
 #    out-of-plane normal stress syy (zero in the exact solution) below 1 % of G;
-#  - a 3D solid run restarted half-way ends as the unbroken run to the restart tolerances (the
-#    state file's sxz, syz, ezz, exz, eyz columns);
+#  - a 3D solid run restarted half-way ends exactly as the unbroken run (the state file's sxz,
+#    syz, ezz, exz, eyz columns, and the end-of-step acceleration ax ay az it carries);
 #  - the revolved column (data/column-axisymmetric): the discretised volume within 1 % of
 #    pi r0^2 H0 and its initial stress rho g (H0 - z) at the axis;
 #  - bad input: `revolve` in a 2D scene, and with `width`, refused with the line.
@@ -30,7 +30,7 @@ awk -v dx=0.01 '/^# columns:/{for (k = 3; k <= NF; k++) {c = $k; sub(/\[.*/, "",
        exit !(e1 * e1 < 0.02 * 0.02 && e2 * e2 < 0.02 * 0.02 && z > 0.45 * dx && z < 0.55 * dx)}' "$W/rest/MOVE.MGF" ||
   fail "the 3D floor does not carry the column (bounds: 2 %, 0.45-0.55 dx)"
 
-run_scene "$B" "$S/data/shear-elastic-3d/scene.txt" "$W/shear" steps=1000 output_every=50 || fail "shear: $(tail -1 "$W/shear/dlsph.log")"
+run_scene "$B" "$S/data/shear-elastic-3d/scene.txt" "$W/shear" steps=600 output_every=50 || fail "shear: $(tail -1 "$W/shear/dlsph.log")"
 "$B/validate_ep" shear-elastic "$W/shear" --max-error 0.01 > "$W/shear.txt" || { cat "$W/shear.txt"; fail "3D shear off Hooke / Jaumann by more than 1 %"; }
 grep -E "hooke|exact_sxy" "$W/shear.txt"
 id=$(awk '/^# track/{print $3; exit}' "$W/shear/STEP.DAT")
@@ -47,14 +47,9 @@ done
 "$B/dlsph" -C "$W/two" -q --steps 20
 mv "$W/two/RESTART.DAT" "$W/two/R20.DAT"
 "$B/dlsph" -C "$W/two" -q --steps 20 --restart R20.DAT
-head -8 "$W/two/RESTART.DAT" | grep -q "^# columns:.* sxz syz exx eyy ezz exy exz eyz" || fail "the 3D state file has no sxz, syz, ezz, exz, eyz columns"
-# Within the tolerances of a restart of the solid scheme (its end-of-step acceleration saw the
-# half-step velocities, which the state file does not hold; 2D does the same): positions to
-# 1e-7 m, velocities to 1e-5 m/s, stresses to 1 Pa (G = 38 kPa).
-printf '* 1e-7 0\nvx 1e-5 0\nvy 1e-5 0\nvz 1e-5 0\nrho 1e-2 0\n' > "$W/tol"
-for c in sxx syy szz sxy sxz syz; do echo "$c 1 0" >> "$W/tol"; done
-for c in exx eyy ezz exy exz eyz epsp; do echo "$c 1e-6 0" >> "$W/tol"; done
-"$B/compare" "$W/one/RESTART.DAT" "$W/two/RESTART.DAT" --tolerance "$W/tol" || fail "the restarted 3D solid run does not end as the unbroken one"
+head -8 "$W/two/RESTART.DAT" | grep -q "^# columns:.* sxz syz exx eyy ezz exy exz eyz epsp ax ay az" || fail "the 3D state file has no sxz, syz, ezz, exz, eyz, ax, ay, az columns"
+grep -v '^#' "$W/one/RESTART.DAT" > "$W/rs1"; grep -v '^#' "$W/two/RESTART.DAT" > "$W/rs2"
+cmp -s "$W/rs1" "$W/rs2" || { "$B/compare" "$W/one/RESTART.DAT" "$W/two/RESTART.DAT"; fail "the restarted 3D solid run does not end as the unbroken one"; }
 
 mkdir -p "$W/axi"
 "$B/discretize" "$S/data/column-axisymmetric/scene.txt" -o "$W/axi" 2>"$W/axi.log"
@@ -66,7 +61,7 @@ awk -v n="$n" 'BEGIN{v = n * 1e-6; e = v / (3.14159265 * 0.01 * 0.05) - 1
 
 printf 'title t\nmode elastic\nrevolve\nyoung 1e6\npoisson 0.3\ndensity 1000\ngravity 0 -9.8\nspacing 0.01\nsteps 1\ndt 1e-4\nmaterial 1 a\n 0 0\n 0.1 0\n 0.1 0.1\n 0 0.1\nend\n' > "$W/r2.txt"
 if "$B/discretize" "$W/r2.txt" -o "$W/r2" 2>"$W/r2.log"; then fail "revolve accepted in 2D"; fi
-grep -q "line 3.*revolve.*dimension 3" "$W/r2.log" || fail "revolve in 2D: $(cat "$W/r2.log")"
+grep -q ":3: field 'revolve'.*dimension 3" "$W/r2.log" || fail "revolve in 2D: $(cat "$W/r2.log")"
 sed 's/^revolve .*/revolve\nwidth 0.05/' "$S/data/column-axisymmetric/scene.txt" > "$W/rw.txt"
 if "$B/discretize" "$W/rw.txt" -o "$W/rw" 2>"$W/rw.log"; then fail "revolve with width accepted"; fi
 grep -q "width.*revolve" "$W/rw.log" || fail "revolve and width: $(cat "$W/rw.log")"

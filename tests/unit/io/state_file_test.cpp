@@ -94,7 +94,9 @@ TEST(StateFile, ExactRoundTripEveryMode) {
   for (sph::Mode mode : {sph::Mode::Water, sph::Mode::Bingham, sph::Mode::Elastic,
                          sph::Mode::DruckerPrager, sph::Mode::CamClay}) {
     const sph::ParticleSet s = state(mode, 12);
-    const sph::io::StateHeader h{12345, 0.1 + 12345 * 5e-4 / 3.0};
+    sph::io::StateHeader h;
+    h.step = 12345;
+    h.time = 0.1 + 12345 * 5e-4 / 3.0;
     sph::io::write_state(dir.file("FC.DAT"), s, mode, h, "test");
     sph::io::StateHeader r{};
     const sph::ParticleSet back = sph::io::read_state(dir.file("FC.DAT"), mode, 12, r);
@@ -110,7 +112,7 @@ TEST(StateFile, BadContentNamesFileLineAndField) {
   sph::test::ScratchDir dir;
   const std::string f = dir.file("FC.DAT");
   const sph::Mode water = sph::Mode::Water;
-  sph::io::write_state(f, state(water, 3), water, {0, 0.0}, "test");
+  sph::io::write_state(f, state(water, 3), water, sph::io::StateHeader{}, "test");
   sph::io::StateHeader h;
   // Wrong particle count.
   EXPECT_INPUT_ERROR(sph::io::read_state(f, water, 4, h), f, "field 'N'", "2.dat says N = 4");
