@@ -73,7 +73,9 @@ int ParticleSetOf<D>::remove(const std::vector<char>& gone) {
   compact(rho, gone);
   compact(p, gone);
   compact(free_surface, gone);
-  compact(a, gone);
+  // The carried acceleration belongs to the set before the removal: the scheme computes it
+  // again from the particles that stay.
+  a.clear();
   StressFields& s = stress;
   for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain,
                   &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz, &s.exz, &s.eyz})

@@ -8,6 +8,18 @@
 
 namespace sph::physics {
 
+namespace {
+// f_ij^n: the exponent is 4 (Gray et al. 2001) in every scene; two multiplications instead of
+// std::pow, which was half the cost of a 3D solid step.
+inline double power(double x, double n) {
+  if (n == 4.0) {
+    const double x2 = x * x;
+    return x2 * x2;
+  }
+  return std::pow(x, n);
+}
+}  // namespace
+
 StressTerm2 artificial_stress_tensor(double epsilon, double sxx, double syy, double sxy,
                                      double rho) {
   // Principal angle: tan 2 theta = 2 sxy / (sxx - syy).
@@ -40,7 +52,7 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
       const int j = pairs.j[k];
       const double txx = R[i].xx + R[j].xx, tyy = R[i].yy + R[j].yy, txy = R[i].xy + R[j].xy;
       if (txx == 0.0 && tyy == 0.0 && txy == 0.0) continue;
-      const double fn = std::pow(pairs.W[k] * inv, as.exponent);
+      const double fn = power(pairs.W[k] * inv, as.exponent);
       const Vec2 g = pairs.gradW[k];
       a.x += m[j] * fn * (txx * g.x + txy * g.y);
       a.y += m[j] * fn * (txy * g.x + tyy * g.y);
@@ -87,7 +99,7 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
       if (t.xx == 0.0 && t.yy == 0.0 && t.zz == 0.0 && t.xy == 0.0 && t.xz == 0.0 &&
           t.yz == 0.0)
         continue;
-      const double fn = std::pow(pairs.W[k] * inv, as.exponent);
+      const double fn = power(pairs.W[k] * inv, as.exponent);
       const Vec3 g = pairs.gradW[k];
       a.x += m[j] * fn * (t.xx * g.x + t.xy * g.y + t.xz * g.z);
       a.y += m[j] * fn * (t.xy * g.x + t.yy * g.y + t.yz * g.z);
