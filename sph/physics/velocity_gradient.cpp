@@ -41,15 +41,39 @@ void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<doub
                        const std::vector<double>& rho, const std::vector<Vec3>& v,
                        const std::vector<char>& corrected, std::vector<VelocityGradient3>& L) {
   const int n = pairs.size();
-  L.assign(n, VelocityGradient3{});
+  L.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
-    VelocityGradient3 g, B;
+    // Nine scalar sums (the 3x3 struct accumulated through memory was a third of a step).
+    double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;
+    const Vec3 vi = v[i];
     for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
       const int j = pairs.j[k];
       const double V = m[j] / rho[j];
-      add_pair_to_velocity_gradient(g, V, v[j] - v[i], pairs.gradW[k]);
-      if (corrected[i]) add_pair_to_velocity_gradient(B, V, pairs.rij[k] * -1.0, pairs.gradW[k]);
+      const Vec3 dv = (v[j] - vi) * V;
+      const Vec3 gw = pairs.gradW[k];
+      gxx += dv.x * gw.x; gxy += dv.x * gw.y; gxz += dv.x * gw.z;
+      gyx += dv.y * gw.x; gyy += dv.y * gw.y; gyz += dv.y * gw.z;
+      gzx += dv.z * gw.x; gzy += dv.z * gw.y; gzz += dv.z * gw.z;
+    }
+    VelocityGradient3 g;
+    g.a[0][0] = gxx; g.a[0][1] = gxy; g.a[0][2] = gxz;
+    g.a[1][0] = gyx; g.a[1][1] = gyy; g.a[1][2] = gyz;
+    g.a[2][0] = gzx; g.a[2][1] = gzy; g.a[2][2] = gzz;
+    VelocityGradient3 B;
+    if (corrected[i]) {
+      double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        const Vec3 d = pairs.rij[k] * (-m[j] / rho[j]);
+        const Vec3 gw = pairs.gradW[k];
+        b00 += d.x * gw.x; b01 += d.x * gw.y; b02 += d.x * gw.z;
+        b10 += d.y * gw.x; b11 += d.y * gw.y; b12 += d.y * gw.z;
+        b20 += d.z * gw.x; b21 += d.z * gw.y; b22 += d.z * gw.z;
+      }
+      B.a[0][0] = b00; B.a[0][1] = b01; B.a[0][2] = b02;
+      B.a[1][0] = b10; B.a[1][1] = b11; B.a[1][2] = b12;
+      B.a[2][0] = b20; B.a[2][1] = b21; B.a[2][2] = b22;
     }
     if (corrected[i]) {
       const auto& b = B.a;
@@ -57,7 +81,9 @@ void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<doub
       const double c01 = b[1][2] * b[2][0] - b[1][0] * b[2][2];
       const double c02 = b[1][0] * b[2][1] - b[1][1] * b[2][0];
       const double det = b[0][0] * c00 + b[0][1] * c01 + b[0][2] * c02;
-      if (det > 0.1) {
+      // The 2D guard det > 0.1 is a mean diagonal of sqrt(0.1) = 0.32; the same mean in 3D is
+      // det > 0.1^1.5 (an edge of a block, a quarter support, passes; a corner does not).
+      if (det > 0.0316) {
         // B^-1 = adj(B) / det.
         double inv[3][3];
         inv[0][0] = c00 / det;

@@ -10,7 +10,8 @@
 // (the gradient correction of Randles and Libersky 1996 / Bonet and Lok 1999), which makes
 // the gradient exact for a linear velocity field even where the support is truncated (the
 // outer rows of a boundary frame). B = I for a full support on a lattice. When B is nearly
-// singular (det B < 0.1: a particle with few neighbours) the plain sum is kept. 2D and 3D.
+// singular (det B < 0.1 in 2D, 0.1^1.5 in 3D: the same mean diagonal; a particle with few
+// neighbours, the corner of a block in 3D) the plain sum is kept. 2D and 3D.
 #include <vector>
 
 #include "sph/core/vec.h"
