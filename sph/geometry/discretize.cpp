@@ -30,6 +30,14 @@ std::string point_text(Vec2 p) {
 }
 }  // namespace
 
+Track track_by_id(const std::string& scene_path, const TrackSpec& ts, int n) {
+  if (ts.id < 1 || ts.id > n)
+    throw sph::InputError({scene_path, ts.line, "track id"},
+                          "particle " + std::to_string(ts.id) + " does not exist (N = " +
+                              std::to_string(n) + ")");
+  return {ts.id, ts.label};
+}
+
 Discretization discretize(const Scene& sc) {
   Discretization out;
   const double dx = sc.params.spacing;
@@ -206,11 +214,7 @@ Discretization discretize(const Scene& sc) {
   p.tracks.clear();
   for (const TrackSpec& t : sc.tracks) {
     if (t.by_id) {
-      if (t.id > n)
-        throw sph::InputError({sc.path, t.line, "track id"},
-                         "particle " + std::to_string(t.id) + " does not exist (N = " +
-                             std::to_string(n) + ")");
-      p.tracks.push_back({t.id, t.label});
+      p.tracks.push_back(track_by_id(sc.path, t, n));
       continue;
     }
     if (material.empty())

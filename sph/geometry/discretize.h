@@ -23,6 +23,10 @@ using Discretization3 = DiscretizationOf<3>;
 // InputError naming the scene line for overlapping or stray particles.
 Discretization discretize(const Scene& scene);
 
+// The track of a `track id N` line (ts.by_id) in a set of n particles; throws InputError
+// naming the scene line when no particle has that id.
+Track track_by_id(const std::string& scene_path, const TrackSpec& ts, int n);
+
 // A 3D terrain (geometry/terrain3.h): the particles and the grid of columns (bed and ground
 // surface per column, the release volume of the rasters). Throws InputError naming the raster
 // or the scene line: no overlap of the region with the ground raster, a sliding surface above

@@ -101,11 +101,7 @@ Discretization3 extrude(const Scene& sc, const Discretization& sec) {
   for (std::size_t t = 0; t < sc.tracks.size(); ++t) {
     const TrackSpec& ts = sc.tracks[t];
     if (ts.by_id) {
-      if (ts.id > s.size())
-        throw InputError({sc.path, ts.line, "track id"},
-                         "particle " + std::to_string(ts.id) + " does not exist (N = " +
-                             std::to_string(s.size()) + ")");
-      p.tracks.push_back({ts.id, ts.label});
+      p.tracks.push_back(track_by_id(sc.path, ts, s.size()));
     } else {
       p.tracks.push_back({mid_slab_id[sec.params.tracks[t].id - 1], ts.label});
     }

@@ -104,11 +104,7 @@ Discretization3 revolve(const Scene& sc, const Discretization& sec) {
   for (std::size_t t = 0; t < sc.tracks.size(); ++t) {
     const TrackSpec& ts = sc.tracks[t];
     if (ts.by_id) {
-      if (ts.id > s.size())
-        throw InputError({sc.path, ts.line, "track id"},
-                         "particle " + std::to_string(ts.id) + " does not exist (N = " +
-                             std::to_string(s.size()) + ")");
-      p.tracks.push_back({ts.id, ts.label});
+      p.tracks.push_back(track_by_id(sc.path, ts, s.size()));
       continue;
     }
     const Vec3 at{ts.at.x, 0.0, ts.at.y};

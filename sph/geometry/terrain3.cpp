@@ -232,11 +232,7 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
   out.params.gauges.clear();
   for (const TrackSpec& tr : tracks) {
     if (tr.by_id) {
-      if (tr.id > n)
-        throw InputError({scene_path, tr.line, "track id"},
-                         "particle " + std::to_string(tr.id) + " does not exist (N = " +
-                             std::to_string(n) + ")");
-      out.params.tracks.push_back({tr.id, tr.label});
+      out.params.tracks.push_back(track_by_id(scene_path, tr, n));
       continue;
     }
     const double x = tr.at.x - g.origin_x, y = tr.at.y - g.origin_y;
