@@ -40,8 +40,7 @@ done
 # The elasto-plastic modes in 3D: simple shear, the cantilever beam (2.5 and 5 mm) and the
 # axisymmetric column collapse (a = 0.5 and 1, at 2 and 1 cm).
 for s in shear-elastic-3d elastic-beam-3d column-axisymmetric; do ensure_run "$B" "$OUT" $s; done
-# The box to gamma = 0.3 is judged; the book's gamma = 0.6 is reported: the 3D block tears
-# from gamma ~ 0.37 (docs/validation-3d.md).
+# The box to gamma = 0.3 is judged, the book's gamma = 0.6 reported (docs/validation-3d.md).
 g3="$OUT/shear-elastic-3d-g03"
 if [ ! -f "$g3/MOVE.MGF" ] || [ "$ROOT/data/shear-elastic-3d/scene.txt" -nt "$g3/MOVE.MGF" ] || [ "$B/dlsph" -nt "$g3/MOVE.MGF" ]; then
   run_scene "$B" "$ROOT/data/shear-elastic-3d/scene.txt" "$g3" steps=3000
