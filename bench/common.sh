@@ -77,3 +77,20 @@ check_measure() {
     echo "   -> FAIL ($_measure $_val, bound $_bound)"; echo "FAIL $_label" >> "$_v"
   fi
 }
+# restart_pair BUILD SCENE DIR N1 N2: DIR/one runs N1 + N2 steps at once; DIR/two runs N1, then
+# N2 more from its RESTART.DAT (kept as DIR/two/R.DAT). The caller compares the two.
+restart_pair() {
+  for _d in one two; do
+    "$1/discretize" "$2" -o "$3/$_d" 2>/dev/null
+    "$1/fc" -C "$3/$_d" 2>/dev/null
+  done
+  "$1/dlsph" -C "$3/one" -q --steps $(($4 + $5))
+  "$1/dlsph" -C "$3/two" -q --steps "$4"
+  mv "$3/two/RESTART.DAT" "$3/two/R.DAT"
+  "$1/dlsph" -C "$3/two" -q --steps "$5" --restart R.DAT
+}
+# same_data A B: the data lines (not the comment lines) of two files are identical.
+same_data() {
+  grep -v '^#' "$1" > "$1.data"; grep -v '^#' "$2" > "$2.data"
+  cmp -s "$1.data" "$2.data"
+}

@@ -34,18 +34,19 @@ void StepFile::write(const ParticleSetOf<D>& s, long step, double time) {
   for (int i : index_) {
     if (i < 0) continue;
     const Vec<D> u = s.x[i] - s.x0[i];
+    double p = 0.0;
+    if (s.has_pressure()) p = s.p[i];
+    else if (s.has_stress())
+      p = -(s.stress.sxx[i] + s.stress.syy[i] + s.stress.szz[i]) / 3.0;
+    const StressFields& t = s.stress;
+    int len;
     if constexpr (D == 3) {
-      double p = 0.0;
-      if (s.has_pressure()) p = s.p[i];
-      else if (s.has_stress())
-        p = -(s.stress.sxx[i] + s.stress.syy[i] + s.stress.szz[i]) / 3.0;
-      int len = std::snprintf(
+      len = std::snprintf(
           buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g",
           step, time, s.id[i], s.x[i].x, s.x[i].y, s.x[i].z, u.x, u.y, u.z, s.v[i].x, s.v[i].y,
           s.v[i].z, norm(s.v[i]), p);
       os.write(buf, len);
       if (s.has_stress()) {
-        const StressFields& t = s.stress;
         len = std::snprintf(buf, sizeof buf,
                             " %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.6g",
                             t.sxx[i], t.syy[i], t.szz[i], t.sxy[i], t.sxz[i], t.syz[i], t.exx[i],
@@ -53,26 +54,19 @@ void StepFile::write(const ParticleSetOf<D>& s, long step, double time) {
                             t.plastic_strain[i]);
         os.write(buf, len);
       }
-      os << "\n";
-      continue;
     } else {
-      double p = 0.0;
-      if (s.has_pressure()) p = s.p[i];
-      else if (s.has_stress())
-        p = -(s.stress.sxx[i] + s.stress.syy[i] + s.stress.szz[i]) / 3.0;
-      int len = std::snprintf(buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g",
-                              step, time, s.id[i], s.x[i].x, s.x[i].y, u.x, u.y, s.v[i].x, s.v[i].y,
-                              norm(s.v[i]), p);
+      len = std::snprintf(buf, sizeof buf, "%ld %.8g %d %.8g %.8g %.6g %.6g %.6g %.6g %.6g %.6g",
+                          step, time, s.id[i], s.x[i].x, s.x[i].y, u.x, u.y, s.v[i].x, s.v[i].y,
+                          norm(s.v[i]), p);
       os.write(buf, len);
       if (s.has_stress()) {
-        const StressFields& t = s.stress;
         len = std::snprintf(buf, sizeof buf, " %.8g %.8g %.8g %.8g %.8g %.8g %.8g %.6g", t.sxx[i],
                             t.syy[i], t.szz[i], t.sxy[i], t.exx[i], t.eyy[i], t.exy[i],
                             t.plastic_strain[i]);
         os.write(buf, len);
       }
-      os << "\n";
     }
+    os << "\n";
   }
 }
 

@@ -1,6 +1,7 @@
 #include "sph/physics/artificial_stress_monaghan2000.h"
 
 #include "sph/neighbors/parallel_threshold.h"
+#include "sph/physics/stress_fields.h"
 
 #include <cmath>
 
@@ -85,9 +86,7 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
   R.resize(n);
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i)
-    R[i] = artificial_stress_tensor(
-        as.epsilon, Stress3{st.sxx[i], st.syy[i], st.szz[i], st.sxy[i], st.sxz[i], st.syz[i]},
-        rho[i]);
+    R[i] = artificial_stress_tensor(as.epsilon, stress_at<3>(st, i), rho[i]);
   const double inv = as.W_dp > 0.0 ? 1.0 / as.W_dp : 0.0;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {

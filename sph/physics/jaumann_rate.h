@@ -26,7 +26,6 @@
 // 3D (VelocityGradient3, Stress3): the same with the full tensors, W sigma + sigma W^T for
 // W = (L - L^T)/2 and Q = exp(W dt) by Rodrigues' formula; for a plane motion it is the 2D
 // update with sigma_zz carried unchanged.
-#include "sph/core/vec3.h"
 #include "sph/physics/stress3.h"
 
 namespace sph::physics {
@@ -71,7 +70,6 @@ enum class RotationScheme { Explicit, Strang };
 // 3D: L(a, b) = dv_a / dx_b.
 struct VelocityGradient3 {
   double a[3][3] = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
-  double operator()(int r, int c) const { return a[r][c]; }
 };
 
 template <int D>
@@ -87,12 +85,6 @@ struct VelocityGradientType<3> {
 template <int D>
 using VelocityGradientOf = typename VelocityGradientType<D>::type;
 
-inline void add_pair_to_velocity_gradient(VelocityGradient3& L, double volume_j, const Vec3& dv,
-                                          const Vec3& gradW) {
-  const double d[3] = {dv.x, dv.y, dv.z}, g[3] = {gradW.x, gradW.y, gradW.z};
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) L.a[r][c] += volume_j * d[r] * g[c];
-}
 constexpr Strain3 strain_rate(const VelocityGradient3& L) {
   return {L.a[0][0], L.a[1][1], L.a[2][2], 0.5 * (L.a[0][1] + L.a[1][0]),
           0.5 * (L.a[0][2] + L.a[2][0]), 0.5 * (L.a[1][2] + L.a[2][1])};

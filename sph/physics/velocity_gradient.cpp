@@ -1,5 +1,7 @@
 #include "sph/physics/velocity_gradient.h"
 
+#include <Eigen/Dense>
+
 #include "sph/neighbors/parallel_threshold.h"
 
 namespace sph::physics {
@@ -56,11 +58,8 @@ void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<doub
       gyx += dv.y * gw.x; gyy += dv.y * gw.y; gyz += dv.y * gw.z;
       gzx += dv.z * gw.x; gzy += dv.z * gw.y; gzz += dv.z * gw.z;
     }
-    VelocityGradient3 g;
-    g.a[0][0] = gxx; g.a[0][1] = gxy; g.a[0][2] = gxz;
-    g.a[1][0] = gyx; g.a[1][1] = gyy; g.a[1][2] = gyz;
-    g.a[2][0] = gzx; g.a[2][1] = gzy; g.a[2][2] = gzz;
-    VelocityGradient3 B;
+    Eigen::Matrix3d G;
+    G << gxx, gxy, gxz, gyx, gyy, gyz, gzx, gzy, gzz;
     if (corrected[i]) {
       double b00 = 0, b01 = 0, b02 = 0, b10 = 0, b11 = 0, b12 = 0, b20 = 0, b21 = 0, b22 = 0;
       for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
@@ -71,37 +70,15 @@ void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<doub
         b10 += d.y * gw.x; b11 += d.y * gw.y; b12 += d.y * gw.z;
         b20 += d.z * gw.x; b21 += d.z * gw.y; b22 += d.z * gw.z;
       }
-      B.a[0][0] = b00; B.a[0][1] = b01; B.a[0][2] = b02;
-      B.a[1][0] = b10; B.a[1][1] = b11; B.a[1][2] = b12;
-      B.a[2][0] = b20; B.a[2][1] = b21; B.a[2][2] = b22;
-    }
-    if (corrected[i]) {
-      const auto& b = B.a;
-      const double c00 = b[1][1] * b[2][2] - b[1][2] * b[2][1];
-      const double c01 = b[1][2] * b[2][0] - b[1][0] * b[2][2];
-      const double c02 = b[1][0] * b[2][1] - b[1][1] * b[2][0];
-      const double det = b[0][0] * c00 + b[0][1] * c01 + b[0][2] * c02;
+      Eigen::Matrix3d B;
+      B << b00, b01, b02, b10, b11, b12, b20, b21, b22;
       // The 2D guard det > 0.1 is a mean diagonal of sqrt(0.1) = 0.32; the same mean in 3D is
       // det > 0.1^1.5 (an edge of a block, a quarter support, passes; a corner does not).
-      if (det > 0.0316) {
-        // B^-1 = adj(B) / det.
-        double inv[3][3];
-        inv[0][0] = c00 / det;
-        inv[1][0] = c01 / det;
-        inv[2][0] = c02 / det;
-        inv[0][1] = (b[0][2] * b[2][1] - b[0][1] * b[2][2]) / det;
-        inv[1][1] = (b[0][0] * b[2][2] - b[0][2] * b[2][0]) / det;
-        inv[2][1] = (b[0][1] * b[2][0] - b[0][0] * b[2][1]) / det;
-        inv[0][2] = (b[0][1] * b[1][2] - b[0][2] * b[1][1]) / det;
-        inv[1][2] = (b[0][2] * b[1][0] - b[0][0] * b[1][2]) / det;
-        inv[2][2] = (b[0][0] * b[1][1] - b[0][1] * b[1][0]) / det;
-        VelocityGradient3 c;
-        for (int r = 0; r < 3; ++r)
-          for (int q = 0; q < 3; ++q)
-            for (int k = 0; k < 3; ++k) c.a[r][q] += g.a[r][k] * inv[k][q];
-        g = c;
-      }
+      if (B.determinant() > 0.0316) G = G * B.inverse();
     }
+    VelocityGradient3 g;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) g.a[r][c] = G(r, c);
     L[i] = g;
   }
 }

@@ -39,17 +39,9 @@ awk -v id="$id" '/^# columns:/{for (k = 3; k <= NF; k++) {c = $k; sub(/\[.*/, ""
      END{printf "3D shear: largest |syy| %.4f G\n", m / 38461.5; exit !(m < 0.01 * 38461.5)}' "$W/shear/STEP.DAT" ||
   fail "the out-of-plane stress of the 3D shear is not zero to 1 % of G"
 
-for d in one two; do
-  "$B/discretize" "$S/data/shear-elastic-3d/scene.txt" -o "$W/$d" 2>/dev/null
-  "$B/fc" -C "$W/$d" 2>/dev/null
-done
-"$B/dlsph" -C "$W/one" -q --steps 40
-"$B/dlsph" -C "$W/two" -q --steps 20
-mv "$W/two/RESTART.DAT" "$W/two/R20.DAT"
-"$B/dlsph" -C "$W/two" -q --steps 20 --restart R20.DAT
-head -8 "$W/two/RESTART.DAT" | grep -q "^# columns:.* sxz syz exx eyy ezz exy exz eyz epsp ax ay az" || fail "the 3D state file has no sxz, syz, ezz, exz, eyz, ax, ay, az columns"
-grep -v '^#' "$W/one/RESTART.DAT" > "$W/rs1"; grep -v '^#' "$W/two/RESTART.DAT" > "$W/rs2"
-cmp -s "$W/rs1" "$W/rs2" || { "$B/compare" "$W/one/RESTART.DAT" "$W/two/RESTART.DAT"; fail "the restarted 3D solid run does not end as the unbroken one"; }
+restart_pair "$B" "$S/data/shear-elastic-3d/scene.txt" "$W/rs" 20 20
+head -8 "$W/rs/two/RESTART.DAT" | grep -q "^# columns:.* sxz syz exx eyy ezz exy exz eyz epsp ax ay az" || fail "the 3D state file has no sxz, syz, ezz, exz, eyz, ax, ay, az columns"
+same_data "$W/rs/one/RESTART.DAT" "$W/rs/two/RESTART.DAT" || { "$B/compare" "$W/rs/one/RESTART.DAT" "$W/rs/two/RESTART.DAT"; fail "the restarted 3D solid run does not end as the unbroken one"; }
 
 mkdir -p "$W/axi"
 "$B/discretize" "$S/data/column-axisymmetric/scene.txt" -o "$W/axi" 2>"$W/axi.log"
