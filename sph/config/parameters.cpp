@@ -58,6 +58,20 @@ std::vector<ParameterField> make_table() {
       {"KESTOP", "stop_at_rest", "-", "end the run once the kinetic energy of the material has "
        "fallen below this fraction of its peak (the deposit is at rest), 0 = run every step",
        FieldKind::Real, kAll, false, REAL(stop_at_rest)},
+      {"TILT", "tilt", "deg", "tilt of the container, floor descending towards +x (gravity turned; book 6.3), 0 = none",
+       FieldKind::Real, kAll, false, REAL(tilt)},
+      {"TILTT", "tilt_time", "s", "time the tilt starts", FieldKind::Real, kAll, false,
+       REAL(tilt_time)},
+      {"TILTRAMP", "tilt_ramp", "s", "duration of the tilt (linear in angle), 0 = at once",
+       FieldKind::Real, kAll, false, REAL(tilt_ramp)},
+      {"SHAKEA", "shake_amplitude", "m/s2", "base acceleration amplitude along x (shaking table; book 6.2.1), 0 = none",
+       FieldKind::Real, kAll, false, REAL(shake_amplitude)},
+      {"SHAKEF", "shake_frequency", "Hz", "base shaking frequency", FieldKind::Real, kAll, false,
+       REAL(shake_frequency)},
+      {"SHAKET0", "shake_start", "s", "time the shaking starts", FieldKind::Real, kAll, false,
+       REAL(shake_start)},
+      {"SHAKET1", "shake_end", "s", "time the shaking ends, 0 = never", FieldKind::Real, kAll,
+       false, REAL(shake_end)},
       {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing, EP modes) stops the run",
        FieldKind::Integer, kEP, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
@@ -177,6 +191,17 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.stop_on_warning == 0 || p.stop_on_warning == 1, "STOPWARN", "must be 0 or 1");
   need(p.stop_at_rest >= 0 && p.stop_at_rest < 1, "KESTOP",
        "the kinetic energy fraction must lie in [0, 1) (0 = off)");
+  need(std::isfinite(p.tilt) && std::abs(p.tilt) < 45, "TILT",
+       "must lie in (-45, 45) degrees (a container is tilted a few degrees; beyond, draw the scene inclined)");
+  need(p.tilt_time >= 0, "TILTT", "must not be negative");
+  need(p.tilt_ramp >= 0, "TILTRAMP", "must not be negative (0: at once)");
+  need(std::isfinite(p.shake_amplitude), "SHAKEA", "must be a number");
+  if (p.shake_amplitude != 0) {
+    need(p.shake_frequency > 0, "SHAKEF", "must be positive when SHAKEA is given");
+    need(p.shake_start >= 0, "SHAKET0", "must not be negative");
+    need(p.shake_end == 0 || p.shake_end > p.shake_start, "SHAKET1",
+         "must be after SHAKET0 (or 0: no end)");
+  }
   kernels::Kernel2 k;
   need(kernels::make_kernel(p.kernel, 1.0, k), "KERNEL",
        "unknown kernel '" + p.kernel + "' (known: " + kernels::kernel_names() + ")");

@@ -42,6 +42,16 @@ struct Parameters {
   long vtk = 0;                     // 1: ParaView frames (MOVE.pvd, MOVE_NNNNN.vtu) beside MOVE.MGF
   long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
   double stop_at_rest = 0.0;        // end once kinetic energy < this fraction of its peak (0: off)
+  // Loading of the container (physics/body_force.h; book 6.2.1 shaking, 6.3 tilt): gravity turned
+  // by `tilt` degrees from tilt_time over tilt_ramp seconds, less a base acceleration
+  // shake_amplitude sin(2 pi shake_frequency (t - shake_start)) along x until shake_end (0: no end).
+  double tilt = 0.0;                // [deg], the floor descending towards +x
+  double tilt_time = 0.0;           // [s]
+  double tilt_ramp = 0.0;           // [s] (0: at once)
+  double shake_amplitude = 0.0;     // [m/s2] (0: no shaking)
+  double shake_frequency = 1.0;     // [Hz]
+  double shake_start = 0.0;         // [s]
+  double shake_end = 0.0;           // [s] (0: no end)
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115

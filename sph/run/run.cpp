@@ -133,7 +133,7 @@ void remove_outflow(ParticleSetOf<D>& s, const std::vector<char>& gone, schemes:
                     std::vector<int>& track_index, std::ostream* log, const std::string& caller,
                     long step, double time) {
   const int k = s.remove(gone);
-  scheme.prepare(s);
+  scheme.prepare(s, time);
   for (std::size_t t = 0; t < tracks.size(); ++t) {
     if (track_index[t] < 0) continue;
     track_index[t] = index_of(s, tracks[t].id);
@@ -191,7 +191,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   using V = Vec<D>;
   std::ostream* log = opt.log;
   std::unique_ptr<schemes::SchemeOf<D>> scheme = model::build_scheme<D>(p);
-  scheme->prepare(s);
+  scheme->prepare(s, start.time);
   int n = s.size();
   RunSummary sum;
   sum.particles = n;

@@ -40,6 +40,7 @@ ProjectionISPHOf<D>::ProjectionISPHOf(const Parameters& p, const kernels::Kernel
       h_(p.smoothing_length),
       dx_(p.spacing),
       g_(p.gravity<D>()),
+      body_(p),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
   poisson_.set_solver(p.ppe_solver);
@@ -70,11 +71,13 @@ std::vector<std::string> ProjectionISPHOf<D>::terms() const {
     t.push_back("Coulomb walls, friction angle " + std::to_string(p_.wall_friction).substr(0, 5) +
                 " deg: tangential wall force <= tan(delta) N");
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
+  if (body_.varies()) t.push_back(body_.describe());
   return t;
 }
 
 template <int D>
-void ProjectionISPHOf<D>::prepare(Particles& s) {
+void ProjectionISPHOf<D>::prepare(Particles& s, double time) {
+  g_ = body_.at(time);
   if (!s.has_pressure()) throw std::logic_error("projection scheme needs the pressure field");
   verlet_.invalidate();
 }
@@ -93,7 +96,7 @@ StepBound ProjectionISPHOf<D>::stable_step(const Particles& s) const {
   BoundInput in;
   in.h = h_;
   in.signal_speed = vmax;
-  in.acceleration = std::max(norm(g_), max_acc_);
+  in.acceleration = std::max(body_.largest(), max_acc_);
   // The viscous term switches to its implicit form past the explicit limit, so viscosity
   // never bounds the step (book 4.3 runs eta_max = 1e8 Pa s at dt = 0.005 s).
   in.explicit_viscosity = false;
@@ -141,6 +144,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
                                   StepReport& report) {
   const int n = s.size();
   const double rho0 = p_.density;
+  g_ = body_.at(time + 0.5 * dt);   // both half-kicks of the step take the mid-step force
   for (auto& f : gauge_force_) f = V{};
 
   // Configuration n: density and viscous predictor.

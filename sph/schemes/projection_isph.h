@@ -27,6 +27,7 @@
 #include "sph/physics/pressure_poisson.h"
 #include "sph/physics/viscosity_law.h"
 #include "sph/physics/wall_friction_coulomb.h"
+#include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
 
 namespace sph::schemes {
@@ -43,7 +44,7 @@ class ProjectionISPHOf : public SchemeOf<D> {
                    std::string law_name);
   std::string name() const override { return "projection ISPH (book 2.3.4)"; }
   std::vector<std::string> terms() const override;
-  void prepare(Particles& s) override;
+  void prepare(Particles& s, double time) override;
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
@@ -59,7 +60,8 @@ class ProjectionISPHOf : public SchemeOf<D> {
   ViscosityLawOf<D> law_;
   std::string law_name_;
   double h_, dx_;
-  V g_;
+  V g_;                        // the body force of the current step (body_ at its time)
+  physics::BodyForceOf<D> body_;
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
   physics::PressurePoisson poisson_;

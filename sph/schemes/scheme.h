@@ -39,8 +39,9 @@ class SchemeOf {
   virtual std::string name() const = 0;
   // The terms this scheme evaluates, for the log line at start (what a scene leaves out shows).
   virtual std::vector<std::string> terms() const = 0;
-  // Called once before the first step (and after a restart).
-  virtual void prepare(Particles& s) = 0;
+  // Called once before the first step (and after a restart or an outflow removal), at the
+  // run's time then (the time-dependent body force, physics/body_force.h, is taken there).
+  virtual void prepare(Particles& s, double time) = 0;
   virtual StepBound stable_step(const Particles& s) const = 0;
   // Advances s by dt; throws NumericalError when the state cannot be advanced.
   virtual void advance(Particles& s, double dt, long step, double time, StepReport& report) = 0;

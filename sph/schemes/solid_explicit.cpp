@@ -38,6 +38,7 @@ SolidExplicitOf<D>::SolidExplicitOf(const Parameters& p, const kernels::Kernel<D
       h_(p.smoothing_length),
       dx_(p.spacing),
       g_(p.gravity<D>()),
+      body_(p),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing) {
   if (!is_elastoplastic(p.mode)) throw std::logic_error("solid scheme needs an EP mode");
   try {
@@ -96,6 +97,7 @@ std::vector<std::string> SolidExplicitOf<D>::terms() const {
                         ? "boundary: prescribed velocity per pnbf, own stress from a corrected gradient (elastic: bonded supports)"
                         : "boundary: prescribed velocity per pnbf; stress extrapolated from the material when every wall is at rest (Adami 2012 / Bui 2021), else integrated");
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
+  if (body_.varies()) t.push_back(body_.describe());
   return t;
 }
 
@@ -106,7 +108,8 @@ void SolidExplicitOf<D>::build_pairs(const Particles& s) {
 }
 
 template <int D>
-void SolidExplicitOf<D>::prepare(Particles& s) {
+void SolidExplicitOf<D>::prepare(Particles& s, double time) {
+  g_ = body_.at(time);
   if (!s.has_stress()) throw std::logic_error("solid scheme needs the stress fields");
   if (s.has_pressure()) throw std::logic_error("solid scheme: a pressure field is allocated");
   if (p_.mode == Mode::CamClay && (s.stress.pc.empty() || s.stress.void_ratio.empty()))
@@ -181,7 +184,7 @@ StepBound SolidExplicitOf<D>::stable_step(const Particles& s) const {
   BoundInput in;
   in.h = h_;
   in.signal_speed = c_max_ + vmax;   // the elastic wave plus the material's own motion
-  in.acceleration = std::max(norm(g_), max_acc_);
+  in.acceleration = std::max(body_.largest(), max_acc_);
   in.explicit_viscosity = false;     // no physical viscosity in the solid modes
   StepBound b = time_step_bound(in);
   if (b.limit.rfind("CFL", 0) == 0) b.limit = "elastic wave CFL 0.4 h/(c + |v|)";
@@ -334,6 +337,7 @@ void SolidExplicitOf<D>::advance(Particles& s, double dt, long step, double time
                                  StepReport& report) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("solid scheme: prepare first");
+  g_ = body_.at(time + dt);   // the force of the end-of-step acceleration
   // Kick and drift (2.122, 2.121).
   for (int i = 0; i < n; ++i) {
     if (active_[i]) {

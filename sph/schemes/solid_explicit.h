@@ -27,6 +27,7 @@
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/linear_elastic.h"
 #include "sph/physics/modified_cam_clay.h"
+#include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
 
 namespace sph::schemes {
@@ -42,7 +43,7 @@ class SolidExplicitOf : public SchemeOf<D> {
   SolidExplicitOf(const Parameters& p, const kernels::Kernel<D>& kernel);
   std::string name() const override { return "explicit solid, velocity Verlet (book 2.4, 2.121-2.124)"; }
   std::vector<std::string> terms() const override;
-  void prepare(Particles& s) override;
+  void prepare(Particles& s, double time) override;
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
@@ -60,7 +61,8 @@ class SolidExplicitOf : public SchemeOf<D> {
   Parameters p_;
   kernels::Kernel<D> kernel_;
   double h_, dx_;
-  V g_;
+  V g_;                        // the body force of the current step (body_ at its time)
+  physics::BodyForceOf<D> body_;
   physics::ElasticModuli elastic_;
   physics::DruckerPrager dp_;
   physics::CamClay cc_;

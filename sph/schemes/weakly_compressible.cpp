@@ -22,6 +22,7 @@ WeaklyCompressibleOf<D>::WeaklyCompressibleOf(const Parameters& p, const kernels
       h_(p.smoothing_length),
       dx_(p.spacing),
       g_(p.gravity<D>()),
+      body_(p),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
   if (!p.weakly_compressible())
@@ -46,6 +47,7 @@ std::vector<std::string> WeaklyCompressibleOf<D>::terms() const {
   if (av_.a > 0) t.push_back("Monaghan artificial viscosity alpha " + term_number(av_.a) + " (2.60-2.64)");
   t.push_back("free surface: Shepard sum < " + term_number(p_.free_surface_beta) + " (output flag only)");
   if (!p_.gauges.empty()) t.push_back("force gauges: " + std::to_string(p_.gauges.size()));
+  if (body_.varies()) t.push_back(body_.describe());
   return t;
 }
 template <int D>
@@ -59,7 +61,8 @@ void WeaklyCompressibleOf<D>::build_pairs(const Particles& s) {
 }
 template <int D>
 
-void WeaklyCompressibleOf<D>::prepare(Particles& s) {
+void WeaklyCompressibleOf<D>::prepare(Particles& s, double time) {
+  g_ = body_.at(time);
   if (!s.has_pressure()) throw std::logic_error("weakly compressible scheme needs the pressure field");
   if (p_.sound_speed <= 0) eos_.c0 = physics::reference_sound_speed(s, g_);
   diffusion_ = {p_.density_diffusion, h_, eos_.c0, p_.density, g_};
@@ -83,7 +86,7 @@ StepBound WeaklyCompressibleOf<D>::stable_step(const Particles& s) const {
   BoundInput in;
   in.h = h_;
   in.signal_speed = eos_.c0 + vmax;
-  in.acceleration = std::max(norm(g_), max_acc_);
+  in.acceleration = std::max(body_.largest(), max_acc_);
   in.kinematic_viscosity = p_.viscosity / p_.density;
   StepBound b = time_step_bound(in);
   if (b.limit.rfind("CFL", 0) == 0) b.limit = "sound speed CFL 0.4 h/(c0 + |v|)";
@@ -140,6 +143,7 @@ void WeaklyCompressibleOf<D>::advance(Particles& s, double dt, long step, double
                                  StepReport& /*report: no solver, no surface count*/) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("weakly compressible: prepare first");
+  g_ = body_.at(time + dt);   // the force of the end-of-step acceleration
   // Kick and drift (2.122, 2.121); the walls move with their prescribed velocity.
   for (int i = 0; i < n; ++i) {
     if (active_[i]) s.v[i] += acc_[i] * (0.5 * dt);

@@ -22,6 +22,7 @@
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/density_diffusion_molteni2009.h"
 #include "sph/physics/equation_of_state_tait.h"
+#include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
 
 namespace sph::schemes {
@@ -36,7 +37,7 @@ class WeaklyCompressibleOf : public SchemeOf<D> {
     return "weakly compressible, Tait (6.2), velocity Verlet (2.121-2.124)";
   }
   std::vector<std::string> terms() const override;
-  void prepare(Particles& s) override;
+  void prepare(Particles& s, double time) override;
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   // The free-surface flag of MOVE.MGF: a material particle whose Shepard sum is below BETA.
@@ -55,7 +56,8 @@ class WeaklyCompressibleOf : public SchemeOf<D> {
   Parameters p_;
   kernels::Kernel<D> kernel_;
   double h_, dx_;
-  V g_;
+  V g_;                        // the body force of the current step (body_ at its time)
+  physics::BodyForceOf<D> body_;
   physics::TaitEOS eos_;
   physics::DensityDiffusionOf<D> diffusion_;
   physics::MonaghanViscosity av_;

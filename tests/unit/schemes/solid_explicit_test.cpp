@@ -38,7 +38,7 @@ Built block(const std::string& mode, const std::string& extra, double gy = -9.81
 
 // Advances `steps` steps, each at the scheme's stable step; returns the largest speed.
 double run(Built& b, int steps, sph::schemes::Scheme& scheme) {
-  scheme.prepare(b.s);
+  scheme.prepare(b.s, 0.0);
   double vmax = 0.0;
   for (int k = 0; k < steps; ++k) {
     const sph::schemes::StepBound bound = scheme.stable_step(b.s);
@@ -66,7 +66,7 @@ TEST(SolidExplicit, SolidSceneHasNoPressureAndWaterSceneNoStress) {
   EXPECT_NE(dynamic_cast<sph::schemes::SolidExplicit*>(scheme.get()), nullptr);
   for (const std::string& t : scheme->terms()) EXPECT_EQ(t.find("Poisson"), std::string::npos) << t;
   sph::schemes::StepReport rep;
-  scheme->prepare(solid.s);
+  scheme->prepare(solid.s, 0.0);
   scheme->advance(solid.s, 1e-5, 1, 0.0, rep);
   EXPECT_EQ(rep.solver_iterations, 0);   // no pressure solve ran
   EXPECT_TRUE(solid.s.p.empty());
@@ -78,7 +78,7 @@ TEST(SolidExplicit, SolidSceneHasNoPressureAndWaterSceneNoStress) {
   auto ws = sph::model::build_scheme(water.p);
   EXPECT_EQ(dynamic_cast<sph::schemes::SolidExplicit*>(ws.get()), nullptr);
   // The solid scheme refuses a set without stress fields.
-  EXPECT_THROW(sph::schemes::SolidExplicit(solid.p, sph::kernels::BSpline<2>(0.012)).prepare(water.s),
+  EXPECT_THROW(sph::schemes::SolidExplicit(solid.p, sph::kernels::BSpline<2>(0.012)).prepare(water.s, 0.0),
                std::logic_error);
 }
 
@@ -88,7 +88,7 @@ TEST(SolidExplicit, StableFromOneKilopascalToTenGigapascal) {
     auto scheme = sph::model::build_scheme(b.p);
     auto* solid = dynamic_cast<sph::schemes::SolidExplicit*>(scheme.get());
     ASSERT_NE(solid, nullptr);
-    scheme->prepare(b.s);
+    scheme->prepare(b.s, 0.0);
     const double c = std::sqrt(E * 0.7 / (1.3 * 0.4) / 2000.0);   // (K + 4G/3) / rho, nu 0.3
     EXPECT_NEAR(solid->wave_speed(), c, 1e-9 * c);
     // The step respects 0.4 h / c (eq. 2.108).

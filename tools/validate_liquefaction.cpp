@@ -1,0 +1,268 @@
+// validate_liquefaction: the validation measures of the liquefied-soil scenes (book ch. 6).
+//   validate_liquefaction tilted-layer DIR   a viscous layer in a closed box that is tilted or
+//       shaken (2.dat TILT, SHAKEA): surface profile, upstream subsidence and the tracked points
+//       against the lubrication solution of the same box (analysis/thin_film.h);
+//       --hamada: also the book's 6.3 comparison (Tables 6.4, 6.5, Hamada's subsidence).
+// DIR holds 2.dat, MOVE.MGF and STEP.DAT of a run. Results go to stdout; --series FILE writes
+// the compared surfaces; --max-error E makes the exit status 3 when the main error (the
+// profile's RMS against the lubrication surface over the run, relative to the levelled
+// subsidence) exceeds E.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <sstream>
+
+#include "sph/analysis/thin_film.h"
+#include "sph/core/cli.h"
+#include "sph/core/error.h"
+#include "sph/io/atomic_file.h"
+#include "sph/io/column_table.h"
+#include "sph/io/parameters_file.h"
+
+namespace {
+
+using sph::Vec2;
+constexpr double kPi = 3.14159265358979323846;
+
+struct TrackRun {
+  int id = 0;
+  std::string label;
+  Vec2 start;               // initial position [m]
+  double ux = 0.0, uy = 0.0;  // last displacement [m]
+  double vmax = 0.0;        // largest speed [m/s]
+  std::vector<double> t, sx;   // time, x displacement
+};
+
+std::vector<TrackRun> read_tracks(const std::string& path) {
+  const sph::io::ColumnTable t(path);
+  std::map<int, TrackRun> by_id;
+  std::vector<int> order;
+  for (const std::string& c : t.comments()) {
+    std::istringstream is(c);
+    std::string word;
+    int id;
+    std::string label;
+    if (is >> word >> id && word == "track") {
+      std::getline(is >> std::ws, label);
+      by_id[id] = {id, label, {}, 0, 0, 0, {}, {}};
+      order.push_back(id);
+    }
+  }
+  const int cid = t.require("id"), cx = t.require("x"), cy = t.require("y"),
+            cux = t.require("ux"), cuy = t.require("uy"), cv = t.require("v"),
+            ctime = t.require("time");
+  for (const auto& b : t.blocks())
+    for (const auto& r : b.rows) {
+      auto it = by_id.find(static_cast<int>(r[cid]));
+      if (it == by_id.end()) continue;
+      TrackRun& k = it->second;
+      if (k.t.empty()) k.start = {r[cx] - r[cux], r[cy] - r[cuy]};
+      k.ux = r[cux];
+      k.uy = r[cuy];
+      k.vmax = std::max(k.vmax, r[cv]);
+      k.t.push_back(r[ctime]);
+      k.sx.push_back(r[cux]);
+    }
+  std::vector<TrackRun> out;
+  for (int id : order) out.push_back(by_id[id]);
+  return out;
+}
+
+// Surface height over each column of width dx from x0: the highest y + dx/2 of the particles
+// within a spacing of the column's centre (two columns wide, so that a column the moving
+// lattice has left without its top particle for a frame does not read as a hole).
+std::vector<double> surface(const std::vector<Vec2>& x, double x0, double dx, int cols, double bed) {
+  std::vector<double> h(cols, 0.0);
+  for (const Vec2& p : x) {
+    const double s = (p.x - x0) / dx - 0.5;   // in column-centre units
+    const int c0 = std::max(0, static_cast<int>(std::floor(s)));
+    for (int c = c0; c <= std::min(cols - 1, c0 + 1); ++c)
+      if (std::abs(s - c) < 1.0) h[c] = std::max(h[c], p.y + 0.5 * dx - bed);
+  }
+  return h;
+}
+
+int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
+  const bool hamada = cli.has("--hamada");
+  const double bound = cli.get_double("--max-error", -1);
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  if (par.mode != sph::Mode::Bingham || par.cohesion != 0 || par.friction_angle != 0)
+    throw sph::InputError({dir + "/2.dat", 0, "COHESION"},
+                          "tilted-layer compares a Newtonian layer: NNB 2 with c = 0 and phi = 0");
+  if (par.tilt == 0 && par.shake_amplitude == 0)
+    throw sph::InputError({dir + "/2.dat", 0, "TILT"}, "neither a tilt nor a shaking is given");
+  const double dx = par.spacing;
+  const double g = std::hypot(par.gx, par.gy);
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cpm = move.require("pmat"), cx = move.require("x"), cy = move.require("y");
+  auto material = [&](const sph::io::TableBlock& b) {
+    std::vector<Vec2> x;
+    for (const auto& r : b.rows)
+      if (r[cpm] != 0) x.push_back({r[cx], r[cy]});
+    return x;
+  };
+  if (move.blocks().size() < 2) throw sph::InputError({move.path(), 0, ""}, "needs at least two frames");
+  // The box from the first frame: the layer's extent plus half a spacing.
+  const std::vector<Vec2> x0 = material(move.blocks().front());
+  double xa = 1e300, xb = -1e300, ya = 1e300, yb = -1e300;
+  for (const Vec2& p : x0) {
+    xa = std::min(xa, p.x); xb = std::max(xb, p.x);
+    ya = std::min(ya, p.y); yb = std::max(yb, p.y);
+  }
+  xa -= 0.5 * dx; xb += 0.5 * dx; ya -= 0.5 * dx; yb += 0.5 * dx;
+  const double L = xb - xa, h0 = yb - ya;
+
+  // The lubrication reference with the body force written out here, not taken from the code
+  // under test: gravity g turned by the tilt, less the base acceleration.
+  sph::analysis::ThinFilmBox box;
+  box.length = L;
+  box.depth = h0;
+  box.density = par.density;
+  box.viscosity = par.viscosity;
+  box.cells = std::max(40, static_cast<int>(std::lround(4 * L / dx)));
+  const double tilt = par.tilt * kPi / 180.0;
+  box.force = [&par, tilt, g](double t, double& fx, double& fz) {
+    double th = 0.0;
+    if (t >= par.tilt_time)
+      th = par.tilt_ramp > 0 ? tilt * std::min(1.0, (t - par.tilt_time) / par.tilt_ramp) : tilt;
+    double a = 0.0;
+    if (par.shake_amplitude != 0 && t >= par.shake_start && (par.shake_end <= 0 || t < par.shake_end))
+      a = par.shake_amplitude * std::sin(2 * kPi * par.shake_frequency * (t - par.shake_start));
+    fx = g * std::sin(th) - a;
+    fz = -g * std::cos(th);
+  };
+  sph::analysis::ThinFilm film(box);
+
+  std::vector<TrackRun> tracks = read_tracks(dir + "/STEP.DAT");
+  std::vector<sph::analysis::ThinFilmPoint> pts;
+  for (const TrackRun& k : tracks) pts.push_back({k.start.x - xa, k.start.y - ya, 0.0});
+  std::vector<double> pt_vmax(pts.size(), 0.0);
+
+  // Levelled subsidence: the upstream end of a level surface in the turned gravity.
+  const double levelled = 0.5 * L * std::tan(tilt);
+  // The profile error is relative to the levelled subsidence of a tilt, or for a shaking alone
+  // to the largest excursion of the reference surface over the run (in the judged window).
+  double excursion = 0.0;
+  const int cols = static_cast<int>(std::lround(L / dx));
+  auto sf = std::unique_ptr<sph::io::AtomicFile>();
+  if (cli.has("--series")) {
+    sf = std::make_unique<sph::io::AtomicFile>(cli.get("--series"));
+    sf->stream() << "# validate_liquefaction tilted-layer " << dir
+                 << "\n# columns: time[s] x[m] h_sph[m] h_lubrication[m]\n";
+  }
+  double rms_max = 0.0, rms_sum = 0.0;
+  int frames = 0;
+  double up_sph = 0, up_ref = 0, up1_sph = 0, up1_ref = 0, t_last = 0;
+  for (const auto& b : move.blocks()) {
+    // The lubrication points step with the film; their largest speed between frames is taken
+    // at the frames (the flow is slow and smooth: Reynolds number below 0.1).
+    film.advance_to(b.time, pts);
+    for (std::size_t k = 0; k < pts.size(); ++k) pt_vmax[k] = std::max(pt_vmax[k], pts[k].speed);
+    const std::vector<Vec2> xs = material(b);
+    const std::vector<double> h = surface(xs, xa, dx, cols, ya);
+    double s2 = 0.0;
+    int n = 0;
+    for (int c = 0; c < cols; ++c) {
+      const double xc = (c + 0.5) * dx;
+      const double href = film.height(xc);
+      if (sf) sf->stream() << b.time << " " << xc + xa << " " << h[c] << " " << href << "\n";
+      // Within a layer depth of an end wall the no-slip wall holds the layer (a meniscus the
+      // lubrication solution, blind to the end walls, does not have): judged outside.
+      if (xc < h0 || xc > L - h0) continue;
+      s2 += (h[c] - href) * (h[c] - href);
+      excursion = std::max(excursion, std::abs(href - h0));
+      ++n;
+    }
+    if (sf) sf->stream() << "\n";
+    const double rms = std::sqrt(s2 / std::max(1, n));
+    if (b.time > 0) {
+      rms_max = std::max(rms_max, rms);
+      rms_sum += rms;
+      ++frames;
+    }
+    up_sph = h0 - h.front();
+    up_ref = h0 - film.height(0.5 * dx);
+    const int ch = std::min(cols - 1, static_cast<int>(h0 / dx));
+    up1_sph = h0 - h[ch];
+    up1_ref = h0 - film.height((ch + 0.5) * dx);
+    t_last = b.time;
+  }
+  if (sf) sf->commit();
+  const double scale = levelled > 0 ? levelled : std::max(excursion, 1e-3 * h0);
+  const double rms_mean = frames ? rms_sum / frames : 0.0;
+  std::printf("# tilted-layer %s: box %.4g x %.4g m, rho %.5g, eta %.5g Pa s, tilt %.4g deg, "
+              "shaking %.4g m/s2 at %.4g Hz, %d frames to t = %.4g s\n",
+              dir.c_str(), L, h0, par.density, par.viscosity, par.tilt, par.shake_amplitude,
+              par.shake_frequency, frames, t_last);
+  std::printf("# reference: lubrication (thin-film) solution of the same box, %d cells; "
+              "levelled upstream subsidence tan(theta) L / 2 = %.4g m; profile errors relative to %.4g m\n", box.cells, levelled, scale);
+  std::printf("# columns: measure sph reference relative_error\n");
+  std::printf("upstream_subsidence %.5g %.5g %.4f\n", up_sph, up_ref,
+              up_ref != 0 ? std::abs(up_sph - up_ref) / std::abs(up_ref) : 0.0);
+  std::printf("subsidence_one_depth_in %.5g %.5g %.4f\n", up1_sph, up1_ref,
+              up1_ref != 0 ? std::abs(up1_sph - up1_ref) / std::abs(up1_ref) : 0.0);
+  std::printf("profile_rms_mean %.5g 0 %.4f\n", rms_mean, rms_mean / scale);
+  std::printf("profile_rms_max %.5g 0 %.4f\n", rms_max, rms_max / scale);
+  for (std::size_t k = 0; k < tracks.size(); ++k) {
+    const double ref = pts[k].x + xa - tracks[k].start.x;
+    std::printf("displacement_%s %.5g %.5g %.4f\n", tracks[k].label.c_str(), tracks[k].ux, ref,
+                ref != 0 ? std::abs(tracks[k].ux - ref) / std::abs(ref) : 0.0);
+    std::printf("peak_speed_%s %.5g %.5g %.4f\n", tracks[k].label.c_str(), tracks[k].vmax,
+                pt_vmax[k], pt_vmax[k] > 0 ? std::abs(tracks[k].vmax - pt_vmax[k]) / pt_vmax[k] : 0.0);
+  }
+  if (hamada) {
+    // Book 6.3: Table 6.4 (stable horizontal displacements), Table 6.5 (largest speeds), and
+    // the upstream subsidence: 3.98 cm from Hamada's formula (6.7-6.8), 3.7 cm from the book's
+    // SPH.
+    struct Row { const char* label; double disp_test, disp_book, v_test, v_book; };
+    const Row rows[] = {{"point1", 0.096, 0.098, 0.052, 0.046},
+                        {"point2", 0.025, 0.024, 0.037, 0.029},
+                        {"point3", 0.010, 0.010, 0.013, 0.015}};
+    std::printf("# book 6.3 (Hamada et al. 1994): columns: measure sph test book_sph error_vs_test\n");
+    for (const Row& r : rows)
+      for (const TrackRun& k : tracks)
+        if (k.label == r.label) {
+          std::printf("hamada_displacement_%s %.4g %.4g %.4g %.3f\n", r.label, k.ux, r.disp_test,
+                      r.disp_book, std::abs(k.ux - r.disp_test) / r.disp_test);
+          std::printf("hamada_peak_speed_%s %.4g %.4g %.4g %.3f\n", r.label, k.vmax, r.v_test,
+                      r.v_book, std::abs(k.vmax - r.v_test) / r.v_test);
+        }
+    std::printf("hamada_subsidence %.4g %.4g %.4g %.3f\n", up_sph, 0.0398, 0.037,
+                std::abs(up_sph - 0.0398) / 0.0398);
+  }
+  const double err = rms_mean / scale;
+  if (bound > 0 && !(err <= bound)) {
+    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
+    return 3;
+  }
+  return 0;
+}
+
+int body(int argc, char** argv) {
+  sph::cli::Parser cli(
+      "validate_liquefaction", "tilted-layer DIR [options]",
+      "Validation measures of a liquefied-soil run in DIR (2.dat, MOVE.MGF, STEP.DAT).",
+      {{"--series", "", "FILE", "write the compared surfaces to FILE"},
+       {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
+       {"--hamada", "", "", "tilted-layer: also the book's 6.3 comparison (Tables 6.4, 6.5)"}},
+      2);
+  if (!cli.parse(argc, argv)) return 0;
+  if (cli.positional().size() != 2) {
+    cli.problem("expected a case (tilted-layer) and a run folder");
+    cli.finish();
+  }
+  const std::string what = cli.positional()[0], dir = cli.positional()[1];
+  if (what == "tilted-layer") return tilted_layer(dir, cli);
+  cli.problem("unknown case '" + what + "' (tilted-layer)");
+  cli.finish();
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return sph::cli::guarded_main("validate_liquefaction", body, argc, argv);
+}
