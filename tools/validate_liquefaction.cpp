@@ -230,8 +230,11 @@ int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
           std::printf("hamada_peak_speed_%s %.4g %.4g %.4g %.3f\n", r.label, k.vmax, r.v_test,
                       r.v_book, std::abs(k.vmax - r.v_test) / r.v_test);
         }
-    std::printf("hamada_subsidence %.4g %.4g %.4g %.3f\n", up_sph, 0.0398, 0.037,
-                std::abs(up_sph - 0.0398) / 0.0398);
+    // Taken a layer depth in from the upstream wall: at the wall itself the no-slip wall holds
+    // a meniscus whose width is a few spacings (2.3 / 1.5 / 0.8 cm of subsidence at 4 / 2 /
+    // 1 cm), so that value measures the resolution, not the flow.
+    std::printf("hamada_subsidence %.4g %.4g %.4g %.3f\n", up1_sph, 0.0398, 0.037,
+                std::abs(up1_sph - 0.0398) / 0.0398);
   }
   const double err = rms_mean / scale;
   if (bound > 0 && !(err <= bound)) {
