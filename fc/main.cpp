@@ -75,7 +75,7 @@ int initialise(const sph::Parameters& p, int argc, char** argv) {
   std::cerr << "fc: " << (D == 3 ? "3D, " : "") << s.size() << " particles ("
             << s.material_count() << " material), mass " << r.mass << (D == 2 ? " kg/m" : " kg")
             << ", summation density " << r.density_min << " .. " << r.density_max << " kg/m3";
-  if (sph::is_hydrodynamic(p.mode))
+  if (sph::mode_has_pressure(p.mode))
     std::cerr << ", " << r.free_surface << " on the free surface, largest hydrostatic pressure "
               << r.max_pressure << " Pa\n";
   else

@@ -3,6 +3,10 @@
 //       shaken (2.dat TILT, SHAKEA): surface profile, upstream subsidence and the tracked points
 //       against the lubrication solution of the same box (analysis/thin_film.h);
 //       --hamada: also the book's 6.3 comparison (Tables 6.4, 6.5, Hamada's subsidence).
+//   validate_liquefaction submerged DIR   a saturated soil layer at rest under still water
+//       (NNB 3): the soil's effective vertical stress against the buoyant weight
+//       (1 - n)(rho_s - rho_w) g (H_s - y), the water pressure against rho_w g (H_w - y), and
+//       the drift of both phases, over the last frame;
 // DIR holds 2.dat, MOVE.MGF and STEP.DAT of a run. Results go to stdout; --series FILE writes
 // the compared surfaces; --max-error E makes the exit status 3 when the main error (the
 // profile's RMS against the lubrication surface over the run, relative to the levelled
@@ -244,9 +248,78 @@ int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
   return 0;
 }
 
+int submerged(const std::string& dir, sph::cli::Parser& cli) {
+  const double bound = cli.get_double("--max-error", -1);
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  if (par.mode != sph::Mode::SoilWater)
+    throw sph::InputError({dir + "/2.dat", 0, "NNB"}, "submerged compares a soil-water run (NNB 3)");
+  if (par.dimension != 2) throw sph::InputError({dir + "/2.dat", 0, "NDIM"}, "a 2D run is compared");
+  const double dx = par.spacing, g = std::hypot(par.gx, par.gy), n = par.porosity;
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cpm = move.require("pmat"), cx = move.require("x"), cy = move.require("y"),
+            cvx = move.require("vx"), cvy = move.require("vy"), cp = move.require("p"),
+            csyy = move.require("syy");
+  const auto& first = move.blocks().front();
+  const auto& last = move.blocks().back();
+  // Surfaces from the first frame; the side walls from the soil's extent.
+  double hw = -1e300, hs = -1e300, bed = 1e300, x0 = 1e300, x1 = -1e300;
+  for (const auto& r : first.rows) {
+    if (r[cpm] == 1) hw = std::max(hw, r[cy] + 0.5 * dx);
+    if (r[cpm] == 2) {
+      hs = std::max(hs, r[cy] + 0.5 * dx);
+      bed = std::min(bed, r[cy] - 0.5 * dx);
+      x0 = std::min(x0, r[cx]);
+      x1 = std::max(x1, r[cx]);
+    }
+  }
+  if (!(hs > bed) || !(hw > bed))
+    throw sph::InputError({move.path(), 0, "pmat"}, "needs water (1) and soil (2) particles");
+  const double gamma_b = (1 - n) * (par.soil_density - par.density) * g;
+  const double s_max = gamma_b * (hs - bed), p_max = par.density * g * (hw - bed);
+  // The soil more than a kernel support from the side walls and from its surface; the water
+  // more than a support below its surface.
+  const double edge = 2.4 * par.smoothing_length;
+  double es2 = 0, ep2 = 0, vmax_s = 0, vmax_w = 0;
+  int ns = 0, nw = 0;
+  for (const auto& r : last.rows) {
+    const double y = r[cy], x = r[cx];
+    const double v = std::hypot(r[cvx], r[cvy]);
+    if (r[cpm] == 2) {
+      vmax_s = std::max(vmax_s, v);
+      if (x < x0 + edge || x > x1 - edge || y > hs - edge) continue;
+      const double exact = -gamma_b * (hs - y);
+      es2 += (r[csyy] - exact) * (r[csyy] - exact);
+      ++ns;
+    } else if (r[cpm] == 1) {
+      vmax_w = std::max(vmax_w, v);
+      if (y > hw - edge) continue;
+      const double exact = par.density * g * (hw - y);
+      ep2 += (r[cp] - exact) * (r[cp] - exact);
+      ++nw;
+    }
+  }
+  const double es = std::sqrt(es2 / std::max(1, ns)) / s_max;
+  const double ep = std::sqrt(ep2 / std::max(1, nw)) / p_max;
+  std::printf("# submerged %s at t = %.4g s: soil %.4g m, water %.4g m deep, n %.3g, rho_s %.5g, "
+              "rho_w %.5g; buoyant weight (1 - n)(rho_s - rho_w) g = %.5g N/m3\n",
+              dir.c_str(), last.time, hs - bed, hw - bed, n, par.soil_density, par.density, gamma_b);
+  std::printf("# columns: measure value reference relative_error\n");
+  std::printf("effective_stress_rms %.5g %.5g %.4f\n", es * s_max, s_max, es);
+  std::printf("water_pressure_rms %.5g %.5g %.4f\n", ep * p_max, p_max, ep);
+  std::printf("soil_speed_max %.4g 0 %.4g\n", vmax_s, vmax_s / std::sqrt(g * (hw - bed)));
+  std::printf("water_speed_max %.4g 0 %.4g\n", vmax_w, vmax_w / std::sqrt(g * (hw - bed)));
+  const double err = std::max(es, ep);
+  if (bound > 0 && !(err <= bound)) {
+    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
+    return 3;
+  }
+  return 0;
+}
+
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_liquefaction", "tilted-layer DIR [options]",
+      "validate_liquefaction", "tilted-layer|submerged DIR [options]",
       "Validation measures of a liquefied-soil run in DIR (2.dat, MOVE.MGF, STEP.DAT).",
       {{"--series", "", "FILE", "write the compared surfaces to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
@@ -254,12 +327,13 @@ int body(int argc, char** argv) {
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (tilted-layer) and a run folder");
+    cli.problem("expected a case (tilted-layer, submerged) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
   if (what == "tilted-layer") return tilted_layer(dir, cli);
-  cli.problem("unknown case '" + what + "' (tilted-layer)");
+  if (what == "submerged") return submerged(dir, cli);
+  cli.problem("unknown case '" + what + "' (tilted-layer, submerged)");
   cli.finish();
   return 2;
 }

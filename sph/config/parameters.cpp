@@ -11,13 +11,17 @@ namespace {
 constexpr unsigned kAll = ~0u;
 const unsigned kHydro = mode_bit(Mode::Water) | mode_bit(Mode::Bingham);
 const unsigned kBingham = mode_bit(Mode::Bingham);
+const unsigned kSoilWater = mode_bit(Mode::SoilWater);
 const unsigned kWater = mode_bit(Mode::Water);
+const unsigned kTait = mode_bit(Mode::Water) | mode_bit(Mode::SoilWater);
 const unsigned kEP =
     mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::CamClay);
+const unsigned kSoil = kEP | mode_bit(Mode::SoilWater);  // a stressed soil skeleton
 const unsigned kDP = mode_bit(Mode::DruckerPrager);
 const unsigned kFriction = mode_bit(Mode::Bingham) | mode_bit(Mode::DruckerPrager);
 const unsigned kMCC = mode_bit(Mode::CamClay);
-const unsigned kElasticModulus = mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager);
+const unsigned kElasticModulus =
+    mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::SoilWater);
 
 #define REAL(member) [](Parameters& p) -> double* { return &p.member; }, nullptr, nullptr
 #define INTEGER(member) nullptr, [](Parameters& p) -> long* { return &p.member; }, nullptr
@@ -97,13 +101,19 @@ std::vector<ParameterField> make_table() {
       {"SCHEME", "scheme", "-", "water scheme: projection (book 2.3.4) or weakly-compressible (eq. 6.2)",
        FieldKind::Text, kWater, false, TEXT(scheme)},
       {"C0", "sound_speed", "m/s", "weakly compressible: sound speed c0, 0 = 10 sqrt(2 g H) of the column",
-       FieldKind::Real, kWater, false, REAL(sound_speed)},
+       FieldKind::Real, kTait, false, REAL(sound_speed)},
       {"GAMMA", "tait_gamma", "-", "weakly compressible: exponent of the Tait equation (6.2)",
-       FieldKind::Real, kWater, false, REAL(tait_gamma)},
+       FieldKind::Real, kTait, false, REAL(tait_gamma)},
       {"DELTA", "density_diffusion", "-", "weakly compressible: delta-SPH density diffusion (Molteni 2009), 0 = off",
-       FieldKind::Real, kWater, false, REAL(density_diffusion)},
+       FieldKind::Real, kTait, false, REAL(density_diffusion)},
       {"ALPHA", "artificial_viscosity", "-", "weakly compressible: Monaghan artificial viscosity alpha, 0 = off",
-       FieldKind::Real, kWater, false, REAL(artificial_viscosity)},
+       FieldKind::Real, kTait, false, REAL(artificial_viscosity)},
+      {"RHOS", "soil_density", "kg/m3", "soil-water: density of the soil grains", FieldKind::Real,
+       kSoilWater, true, REAL(soil_density)},
+      {"PORO", "porosity", "-", "soil-water: porosity n of the soil (Table 6.2 prints it as e)",
+       FieldKind::Real, kSoilWater, true, REAL(porosity)},
+      {"PERM", "permeability", "m/s", "soil-water: permeability (hydraulic conductivity) k of the soil",
+       FieldKind::Real, kSoilWater, true, REAL(permeability)},
       {"COHESION", "cohesion", "Pa", "cohesion c", FieldKind::Real, kFriction, false,
        REAL(cohesion)},
       {"PHI", "friction_angle", "deg", "internal friction angle", FieldKind::Real, kFriction,
@@ -114,12 +124,12 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kBingham, false, REAL(wall_friction)},
       {"E", "young", "Pa", "Young's modulus", FieldKind::Real, kElasticModulus, true,
        REAL(young)},
-      {"NU", "poisson", "-", "Poisson's ratio", FieldKind::Real, kEP, true, REAL(poisson)},
-      {"AVA", "av_alpha", "-", "artificial viscosity a (eq. 2.61)", FieldKind::Real, kEP, false,
+      {"NU", "poisson", "-", "Poisson's ratio", FieldKind::Real, kSoil, true, REAL(poisson)},
+      {"AVA", "av_alpha", "-", "artificial viscosity a (eq. 2.61)", FieldKind::Real, kSoil, false,
        REAL(av_alpha)},
-      {"AVB", "av_beta", "-", "artificial viscosity b (eq. 2.61)", FieldKind::Real, kEP, false,
+      {"AVB", "av_beta", "-", "artificial viscosity b (eq. 2.61)", FieldKind::Real, kSoil, false,
        REAL(av_beta)},
-      {"AVK", "av_eps", "-", "artificial viscosity k (eq. 2.62)", FieldKind::Real, kEP, false,
+      {"AVK", "av_eps", "-", "artificial viscosity k (eq. 2.62)", FieldKind::Real, kSoil, false,
        REAL(av_eps)},
       {"ASTRESS", "artificial_stress", "-", "artificial stress epsilon, 0 = off",
        FieldKind::Real, kEP, false, REAL(artificial_stress)},
@@ -130,7 +140,7 @@ std::vector<ParameterField> make_table() {
        "wall stress: extrapolated from the material, integrated by the wall, or auto",
        FieldKind::Text, kEP, false, TEXT(wall_stress)},
       {"K0", "k0", "-", "lateral stress ratio of the geostatic start, 0 = unstressed",
-       FieldKind::Real, kEP, false, REAL(k0)},
+       FieldKind::Real, kSoil, false, REAL(k0)},
       {"CONT", "continuity", "-", "1 summation 2.51, 2 normalised 2.52, 3 rate 2.55",
        FieldKind::Integer, kEP, false, INTEGER(continuity)},
       {"PSI", "dilatancy_angle", "deg", "dilatancy angle (psi = phi: associated)",
@@ -227,6 +237,24 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.density_diffusion >= 0 && p.density_diffusion <= 1, "DELTA", "must lie in [0, 1]");
     need(p.artificial_viscosity >= 0 && p.artificial_viscosity <= 1, "ALPHA",
          "must lie in [0, 1]");
+  }
+  if (p.mode == Mode::SoilWater) {
+    need(p.sound_speed >= 0, "C0", "must not be negative (0: from the column height)");
+    need(p.tait_gamma >= 1 && p.tait_gamma <= 10, "GAMMA", "must lie in [1, 10]");
+    need(p.artificial_viscosity >= 0 && p.artificial_viscosity <= 1, "ALPHA",
+         "must lie in [0, 1]");
+    need(p.density_diffusion >= 0 && p.density_diffusion <= 1, "DELTA", "must lie in [0, 1]");
+    need(p.soil_density > 0, "RHOS", "grain density must be positive");
+    // Near n = 0 a water particle inside the soil carries almost no mass and its pressure
+    // (from rho / n) no longer follows its neighbours; near 1 the soil particle carries none.
+    need(p.porosity >= 0.02 && p.porosity <= 0.98, "PORO",
+         "must lie in [0.02, 0.98] (the two phases each need a share of the volume)");
+    need(p.permeability > 0 && std::isfinite(p.permeability), "PERM", "must be positive [m/s]");
+    need(p.young > 0, "E", "Young's modulus must be positive");
+    need(p.poisson > -1 && p.poisson < 0.5, "NU", "Poisson's ratio must lie in (-1, 0.5)");
+    need(p.av_alpha >= 0 && p.av_beta >= 0 && p.av_eps > 0, "AVA/AVB/AVK",
+         "a, b must not be negative and k must be positive");
+    need(p.k0 >= 0, "K0", "must not be negative");
   }
   if (p.mode == Mode::Bingham || p.mode == Mode::DruckerPrager) {
     need(p.cohesion >= 0, "COHESION", "must not be negative");

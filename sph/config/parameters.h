@@ -80,7 +80,9 @@ struct Parameters {
   double tait_gamma = 7.0;          // gamma of eq. 6.2 (Monaghan 1994)
   double density_diffusion = 0.1;   // delta of Molteni and Colagrossi (2009); 0: off
   double artificial_viscosity = 0.0;  // alpha of Monaghan's viscosity (2.60-2.64); 0: off
-  bool weakly_compressible() const { return mode == Mode::Water && scheme == "weakly-compressible"; }
+  bool weakly_compressible() const {
+    return (mode == Mode::Water && scheme == "weakly-compressible") || mode == Mode::SoilWater;
+  }
 
   // Bingham (NNB = 2), eqs. 4.6-4.10
   double cohesion = 0.0;            // c [Pa]
@@ -108,6 +110,13 @@ struct Parameters {
   double mcc_lambda = 0.2, mcc_kappa = 0.05, mcc_e0 = 1.0, mcc_M = 1.2;
   double mcc_p0 = 1.0e5;            // initial mean effective stress [Pa]
   double mcc_ocr = 1.0;             // overconsolidation ratio p_c0 / p0
+
+  // Soil-water coupled (NNB = 3, book 6.1.4): water (material 1) of density RHO, weakly
+  // compressible (C0, GAMMA), and elastic soil (material 2, E, NU) of grain density RHOS and
+  // porosity n, exchanging the Biot drag n^2 rho_w g / k (eqs. 6.6-6.7).
+  double soil_density = 2650.0;     // rho_s, the grains [kg/m3]
+  double porosity = 0.4;            // n [-] (Table 6.2 prints it as "e")
+  double permeability = 1.0e-4;     // k, hydraulic conductivity [m/s]
 
   std::vector<Track> tracks;
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]

@@ -48,12 +48,19 @@ Discretization discretize(const Scene& sc) {
 
   // Materials: contours must not overlap. Contours that share an edge meet without a common
   // lattice point; a lattice point inside two contours (farther than round-off from the edge
-  // of the earlier one) is an overlap, refused with both lines.
+  // of the earlier one) is an overlap, refused with both lines. In the soil-water mode
+  // (book 6.2.3: "water and soil particles could occupy the same positions") material 1 is
+  // the water and material 2 the soil, and a water contour may overlap a soil one.
+  const bool phases = sc.params.mode == Mode::SoilWater;
   for (const MaterialSpec& m : sc.materials) {
+    if (phases && m.id != 1 && m.id != 2)
+      throw sph::InputError({sc.path, m.line, "material"},
+                            "the soil-water mode has two materials: 1, the water, and 2, the soil");
     int count = 0;
     for (const Vec2& p : fill_lattice(m.contour, dx)) {
       for (const MaterialSpec& earlier : sc.materials) {
         if (&earlier == &m) break;
+        if (phases && earlier.id != m.id) continue;   // water in the soil's pores
         if (contains(earlier.contour, p) && distance_to_edge(earlier.contour, p) > 1e-9 * dx)
           throw sph::InputError(
               {sc.path, m.line, "material"},
@@ -182,7 +189,7 @@ Discretization discretize(const Scene& sc) {
     // A fluid must be held by walls; a solid holds together and may reach past them (a
     // clamped plate), so the check is for the hydrodynamic modes.
     for (const Item& m : material)
-      if (is_hydrodynamic(sc.params.mode) && (m.x.x < bx0 || m.x.x > bx1 || m.x.y < by0))
+      if (mode_has_pressure(sc.params.mode) && (m.x.x < bx0 || m.x.x > bx1 || m.x.y < by0))
         throw sph::InputError({sc.path, m.source_line, "material"},
                          "particle at " + point_text(m.x) + " lies outside every boundary");
   }

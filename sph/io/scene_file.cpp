@@ -84,7 +84,7 @@ Scene parse(const RecordFile& file) {
       if (have_mode) file.fail(r, "mode", "given twice");
       if (!mode_from_name(file.word(r, 1, "mode"), p.mode))
         file.fail(r, "mode", "unknown mode '" + r.tokens[1] +
-                                 "' (water, bingham, elastic, drucker-prager, cam-clay)");
+                                 "' (water, bingham, elastic, drucker-prager, cam-clay, soil-water)");
       have_mode = true;
     } else if (key == "gravity") {
       file.require_fields(r, 3, "gravity gx gy (2D) or gravity gx gy gz (3D)");
@@ -451,7 +451,7 @@ Scene parse(const RecordFile& file) {
                      "a 3D terrain comes from an elevation raster: 'terrain NAME raster FILE'");
   const Where whole{file.path(), 0, ""};
   if (!have_mode) throw InputError({file.path(), 0, "mode"}, "missing (water, bingham, elastic, "
-                                                            "drucker-prager, cam-clay)");
+                                                            "drucker-prager, cam-clay, soil-water)");
   for (const ParameterField& f : parameter_table())
     if (field_applies(f, p.mode) && f.required_in_scene && f.scene_key[0] && !given.count(f.scene_key))
       throw InputError({file.path(), 0, f.scene_key}, std::string("missing (") + f.description +

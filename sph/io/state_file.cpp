@@ -52,11 +52,12 @@ std::vector<Column<D>> columns_for(Mode mode) {
   if constexpr (D == 3) DBL_COL("z0", x0[i].z);
   DBL_COL("m", m[i]);
   DBL_COL("rho", rho[i]);
-  if (is_hydrodynamic(mode)) {
+  if (mode_has_pressure(mode)) {
     DBL_COL("p", p[i]);
     add("free", [](const PS& s, int i) { return double(s.free_surface[i]); },
         [](PS& s, int i, double v) { s.free_surface[i] = v != 0.0; });
-  } else {
+  }
+  if (mode_has_stress(mode)) {
     DBL_COL("sxx", stress.sxx[i]);
     DBL_COL("syy", stress.syy[i]);
     DBL_COL("szz", stress.szz[i]);

@@ -6,6 +6,7 @@
 #include "sph/kernels/kernels.h"
 #include "sph/physics/bingham_uzuoka1998.h"
 #include "sph/schemes/projection_isph.h"
+#include "sph/schemes/soil_water_coupled.h"
 #include "sph/schemes/solid_explicit.h"
 #include "sph/schemes/weakly_compressible.h"
 
@@ -29,6 +30,8 @@ std::unique_ptr<schemes::Scheme> build_scheme<2>(const Parameters& p) {
     case Mode::DruckerPrager:  // EP = 2
     case Mode::CamClay:        // EP = 3
       return std::make_unique<schemes::SolidExplicit>(p, kernel);
+    case Mode::SoilWater:      // NNB = 3
+      return std::make_unique<schemes::SoilWaterCoupled>(p, kernel);
   }
   throw InputError({"2.dat", 0, "mode"},
                    std::string("mode ") + mode_family(p.mode) + "=" +
@@ -55,6 +58,8 @@ std::unique_ptr<schemes::Scheme3> build_scheme<3>(const Parameters& p) {
     case Mode::DruckerPrager:
     case Mode::CamClay:
       return std::make_unique<schemes::SolidExplicit3>(p, kernel);
+    case Mode::SoilWater:
+      return std::make_unique<schemes::SoilWaterCoupled3>(p, kernel);
   }
   throw InputError({"2.dat", 0, "mode"},
                    std::string("mode ") + mode_family(p.mode) + "=" +

@@ -11,6 +11,7 @@
 #include "sph/physics/density_summation.h"
 #include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/free_surface.h"
+#include "sph/physics/mixture_porosity.h"
 
 namespace sph::model {
 
@@ -67,6 +68,79 @@ std::vector<double> depth_below_surface(const ParticleSetOf<D>& s, Vec<D> g, dou
   return depth;
 }
 
+// The soil-water start (book 6.1.4): the water's partial density n rho_w inside the soil (n
+// from the soil lattice around each water particle), the soil's (1 - n) rho_s, the water at
+// its hydrostatic pressure (and the soil particles at the pore pressure there), and with K0 > 0
+// the soil's effective geostatic stress: the dry weight of the soil above, less the buoyancy
+// (1 - n) rho_w g of its part below the water surface (saturated soil).
+template <int D>
+void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const neighbors::PairListOf<Vec<D>>& pairs, InitialReport& rep) {
+  const int n = s.size();
+  const Vec<D> g = p.gravity<D>();
+  const double gmag = norm(g);
+  const double por = p.porosity;
+  auto is_water = [&](int i) { return s.pmat[i] == 1; };
+  auto is_soil = [&](int i) { return s.pmat[i] == 2; };
+  // Depths below the water surface and below the soil surface, from one-phase copies.
+  ParticleSetOf<D> only = s;
+  for (int i = 0; i < n; ++i) only.pmat[i] = is_water(i) ? 1 : 0;
+  const std::vector<double> dw = depth_below_surface<D>(only, g, p.spacing);
+  for (int i = 0; i < n; ++i) only.pmat[i] = is_soil(i) ? 2 : 0;
+  const std::vector<double> ds = depth_below_surface<D>(only, g, p.spacing);
+  // A soil particle's depth below the water surface: from its nearest water neighbour (the
+  // overlapping lattices share positions), 0 where no water lies around it.
+  std::vector<double> dws(n, 0.0);
+  {
+    for (int i = 0; i < n; ++i) {
+      if (!is_soil(i)) continue;
+      double best = 0.0, bestr = 1e300;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        if (!is_water(j) || pairs.r[k] >= bestr) continue;
+        bestr = pairs.r[k];
+        best = dw[j] + dot(s.x[i] - s.x[j], g / std::max(gmag, 1e-300));
+      }
+      dws[i] = std::max(0.0, best);
+    }
+  }
+  physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};
+  if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed<D>(s, g);
+  const double m_soil = (1 - por) * p.soil_density / n0;
+  rep.mass = p.density / n0;   // a water particle outside the soil
+  for (int i = 0; i < n; ++i) {
+    if (is_soil(i)) {
+      s.m[i] = m_soil;
+      s.rho[i] = (1 - por) * p.soil_density;
+      s.p[i] = p.density * gmag * dws[i];
+      if (p.k0 > 0) {
+        const double sv = -gmag * (1 - por) * (p.soil_density * ds[i] - p.density * std::min(dws[i], ds[i]));
+        StressFields& st = s.stress;
+        if constexpr (D == 2) {
+          st.syy[i] = sv;
+          st.sxx[i] = st.szz[i] = p.k0 * sv;
+        } else {
+          st.szz[i] = sv;
+          st.sxx[i] = st.syy[i] = p.k0 * sv;
+        }
+        rep.max_pressure = std::max(rep.max_pressure, std::abs(sv));
+      }
+    } else if (is_water(i)) {
+      double support = 0.0;   // the soil's kernel sum around the water particle
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
+        if (is_soil(pairs.j[k])) support += pairs.W[k] / n0;
+      // As the scheme reads it (physics/mixture_porosity.h), the soil at its porosity n.
+      const double nloc = physics::mixture_porosity(support, por * support);
+      s.m[i] = p.density * nloc / n0;
+      s.p[i] = p.density * gmag * dw[i];
+      s.rho[i] = nloc * physics::tait_density(eos, s.p[i]);
+      rep.max_pressure = std::max(rep.max_pressure, s.p[i]);
+    } else {
+      s.m[i] = p.density / n0;
+      s.rho[i] = p.density;
+    }
+  }
+}
+
 template <int D>
 InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p) {
   const int n = s.size();
@@ -92,6 +166,10 @@ InitialReport initial_state(ParticleSetOf<D>& s, const Parameters& p) {
   }
   if (rep.density_max == 0.0) rep.density_min = 0.0;
 
+  if (p.mode == Mode::SoilWater) {
+    soil_water_state(s, p, n0, pairs, rep);
+    return rep;
+  }
   const std::vector<double> depth = depth_below_surface<D>(s, p.gravity<D>(), p.spacing);
   const double gmag = norm(p.gravity<D>());
   if (is_hydrodynamic(p.mode)) {

@@ -44,6 +44,9 @@ void check_particles(const ParticleSetOf<D>& s, const Parameters& p, const std::
   for (int i = 0; i < n; ++i)
     for (int k = rows.offset[i]; k < rows.offset[i + 1]; ++k) {
       const int j = rows.index[k];
+      // The soil-water mode's water (1) and soil (2) particles may share positions.
+      if (p.mode == Mode::SoilWater && s.pmat[i] != s.pmat[j] && s.pmat[i] > 0 && s.pmat[j] > 0)
+        continue;
       if (j > i)
         throw InputError({file, line_of(s, j), "x y"},
                          "particles " + std::to_string(s.id[i]) + " and " + std::to_string(s.id[j]) +

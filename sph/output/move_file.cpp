@@ -12,9 +12,14 @@ MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& proven
   std::string columns = dimension == 3
                             ? "# columns: id pmat x[m] y[m] z[m] vx[m/s] vy[m/s] vz[m/s] p[Pa] rho[kg/m3]"
                             : "# columns: id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3]";
-  columns += is_hydrodynamic(mode) ? " free[-]"
-             : dimension == 3       ? " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] epsp[-]"
-                                    : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
+  // A mode with a pressure writes it with the free-surface flag; a mode with a stress writes
+  // the stress (the EP modes put the mean stress in p). The soil-water mode has both: p is the
+  // water pressure (interpolated at the soil particles: the pore pressure) and the stress the
+  // soil's effective stress.
+  if (mode_has_pressure(mode)) columns += " free[-]";
+  if (mode_has_stress(mode))
+    columns += dimension == 3 ? " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] epsp[-]"
+                              : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     frames_ = copy_before_step(path, columns, resume_step, os);
@@ -29,39 +34,34 @@ void MoveFile::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   if (frames_ > 0) os << "\n\n";
   os << "# frame " << frames_ << " step " << step << " time " << time << "\n";
   char buf[320];
-  const bool hydro = is_hydrodynamic(mode_);
+  const bool pressure = mode_has_pressure(mode_), stress = mode_has_stress(mode_);
+  const StressFields& t = s.stress;
   for (int i = 0; i < s.size(); ++i) {
     int len;
-    if constexpr (D == 3) {
-      if (!hydro) {
-        const StressFields& t = s.stress;
-        const double pm = -(t.sxx[i] + t.syy[i] + t.szz[i]) / 3.0;
-        len = std::snprintf(
-            buf, sizeof buf,
-            "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n",
-            s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y, s.v[i].z, pm,
-            s.rho[i], t.sxx[i], t.syy[i], t.szz[i], t.sxy[i], t.sxz[i], t.syz[i],
-            t.plastic_strain[i]);
-        os.write(buf, len);
-        continue;
-      }
-      len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g %d\n",
-                          s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y,
-                          s.v[i].z, s.p[i], s.rho[i], int(s.free_surface[i]));
-    } else if (hydro) {
-      len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.6g %.6g %.6g %.6g %d\n", s.id[i],
-                          s.pmat[i], s.x[i].x, s.x[i].y, s.v[i].x, s.v[i].y, s.p[i], s.rho[i],
-                          int(s.free_surface[i]));
-    } else {
-      const StressFields& t = s.stress;
-      const double pm = -(t.sxx[i] + t.syy[i] + t.szz[i]) / 3.0;
-      len = std::snprintf(buf, sizeof buf,
-                          "%d %d %.7g %.7g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g %.6g\n",
-                          s.id[i], s.pmat[i], s.x[i].x, s.x[i].y, s.v[i].x, s.v[i].y, pm,
-                          s.rho[i], t.sxx[i], t.syy[i], t.szz[i], t.sxy[i],
-                          t.plastic_strain[i]);
-    }
+    // id pmat x v, then p rho: the pressure of a mode that has one, else the mean stress.
+    const double pm = pressure ? s.p[i] : -(t.sxx[i] + t.syy[i] + t.szz[i]) / 3.0;
+    if constexpr (D == 3)
+      len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.7g %.6g %.6g %.6g %.6g %.6g", s.id[i],
+                          s.pmat[i], s.x[i].x, s.x[i].y, s.x[i].z, s.v[i].x, s.v[i].y, s.v[i].z,
+                          pm, s.rho[i]);
+    else
+      len = std::snprintf(buf, sizeof buf, "%d %d %.7g %.7g %.6g %.6g %.6g %.6g", s.id[i],
+                          s.pmat[i], s.x[i].x, s.x[i].y, s.v[i].x, s.v[i].y, pm, s.rho[i]);
     os.write(buf, len);
+    if (pressure) {
+      len = std::snprintf(buf, sizeof buf, " %d", int(s.free_surface[i]));
+      os.write(buf, len);
+    }
+    if (stress) {
+      if constexpr (D == 3)
+        len = std::snprintf(buf, sizeof buf, " %.6g %.6g %.6g %.6g %.6g %.6g %.6g", t.sxx[i],
+                            t.syy[i], t.szz[i], t.sxy[i], t.sxz[i], t.syz[i], t.plastic_strain[i]);
+      else
+        len = std::snprintf(buf, sizeof buf, " %.6g %.6g %.6g %.6g %.6g", t.sxx[i], t.syy[i],
+                            t.szz[i], t.sxy[i], t.plastic_strain[i]);
+      os.write(buf, len);
+    }
+    os.put('\n');
   }
   ++frames_;
 }

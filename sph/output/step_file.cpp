@@ -14,7 +14,7 @@ StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>&
       dimension == 3
           ? "# columns: step time[s] id x[m] y[m] z[m] ux[m] uy[m] uz[m] vx[m/s] vy[m/s] vz[m/s] v[m/s] p[Pa]"
           : "# columns: step time[s] id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa]";
-  if (is_elastoplastic(mode))
+  if (mode_has_stress(mode))
     columns += dimension == 3
                    ? " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] exx[-] eyy[-] ezz[-] exy[-] exz[-] eyz[-] epsp[-]"
                    : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] exx[-] eyy[-] exy[-] epsp[-]";

@@ -134,8 +134,8 @@ VtkSeries::VtkSeries(const std::string& dir, const std::string& base, Mode mode)
 
 template <int D>
 void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
-  const bool hydro = is_hydrodynamic(mode_);
-  if (hydro ? !s.has_pressure() : !s.has_stress())
+  const bool hydro = mode_has_pressure(mode_), stressed = mode_has_stress(mode_);
+  if ((hydro && !s.has_pressure()) || (stressed && !s.has_stress()))
     throw std::logic_error(std::string("VTK output: the particle set has no ") +
                            (hydro ? "pressure" : "stress") + " arrays for mode " +
                            mode_name(mode_));
@@ -177,11 +177,13 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
     Bytes f(n);
     for (int i = 0; i < n; ++i) f.u8(s.free_surface[i] ? 1 : 0);
     data_array(os, "UInt8", "free", 1, f);
-  } else {
+  }
+  if (stressed) {
     const StressFields& st = s.stress;
-    data_array(os, "Float64", "p", 1, scalars(n, [&](int i) {
-                 return -(st.sxx[i] + st.syy[i] + st.szz[i]) / 3.0;
-               }));
+    if (!hydro)
+      data_array(os, "Float64", "p", 1, scalars(n, [&](int i) {
+                   return -(st.sxx[i] + st.syy[i] + st.szz[i]) / 3.0;
+                 }));
     data_array(os, "Float64", "sxx", 1, scalars(n, [&](int i) { return st.sxx[i]; }));
     data_array(os, "Float64", "syy", 1, scalars(n, [&](int i) { return st.syy[i]; }));
     data_array(os, "Float64", "szz", 1, scalars(n, [&](int i) { return st.szz[i]; }));

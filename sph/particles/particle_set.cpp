@@ -27,10 +27,11 @@ void ParticleSetOf<D>::allocate_state(Mode mode) {
   x0 = x;
   m.assign(n, 0.0);
   rho.assign(n, 0.0);
-  if (is_hydrodynamic(mode)) {
+  if (mode_has_pressure(mode)) {
     p.assign(n, 0.0);
     free_surface.assign(n, 0);
-  } else {
+  }
+  if (mode_has_stress(mode)) {
     StressFields& s = stress;
     for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain})
       f->assign(n, 0.0);

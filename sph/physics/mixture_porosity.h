@@ -1,0 +1,22 @@
+#pragma once
+// The porosity the water sees at a point of the soil-water mixture (book 6.1.4), from the soil
+// particles around it: the soil's own porosity n_s = 1 - rho_bar_s / rho_s (its partial density
+// over the grains' density), averaged with Shepard weights, where the soil fills the kernel
+// support, and 1 (free water) where no soil is near:
+//   n = f n_s + (1 - f),   f = min(1, 2 sum_soil V_j W_ij)
+// The soil's kernel sum sum_j V_j W_ij is 1 inside the soil and falls to 0 across its surface;
+// f reaches 1 at half of it, so that inside the soil n is the normalised average, free of the
+// 1-2 % ripple the raw sum has between lattice points (at the water's Tait stiffness a 1 % error
+// in n is a pressure error of rho c0^2 / 100, more than the hydrostatic pressure of a model box).
+#include <algorithm>
+
+namespace sph::physics {
+
+// support: sum_soil V_j W_ij; weighted: sum_soil V_j n_j W_ij.
+inline double mixture_porosity(double support, double weighted) {
+  if (!(support > 0)) return 1.0;
+  const double f = std::min(1.0, 2.0 * support);
+  return f * (weighted / support) + (1.0 - f);
+}
+
+}  // namespace sph::physics

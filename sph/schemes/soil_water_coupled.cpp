@@ -1,0 +1,422 @@
+#include "sph/schemes/soil_water_coupled.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "sph/core/error.h"
+#include "sph/neighbors/parallel_threshold.h"
+#include "sph/physics/density_diffusion_molteni2009.h"
+#include "sph/physics/mixture_porosity.h"
+#include "sph/physics/solid_boundary.h"
+#include "sph/physics/stress_divergence.h"
+#include "sph/physics/stress_fields.h"
+#include "sph/physics/velocity_gradient.h"
+#include "sph/physics/wall_pressure_adami2012.h"
+#include "sph/physics/wall_stress_extrapolation.h"
+#include "sph/schemes/time_step_bound.h"
+
+namespace sph::schemes {
+
+namespace {
+constexpr char kWall = 0, kWater = 1, kSoil = 2;
+
+// The rows of `all` whose pairs `keep(i, j)` accepts, with their kernel values.
+template <class V, class Keep>
+void filter_pairs(const neighbors::PairListOf<V>& all, Keep keep, neighbors::PairListOf<V>& out) {
+  const int n = all.size();
+  out.offset.assign(n + 1, 0);
+  out.j.clear();
+  out.rij.clear();
+  out.r.clear();
+  out.W.clear();
+  out.gradW.clear();
+  out.W0 = all.W0;
+  for (int i = 0; i < n; ++i) {
+    for (int k = all.offset[i]; k < all.offset[i + 1]; ++k) {
+      const int j = all.j[k];
+      if (!keep(i, j)) continue;
+      out.j.push_back(j);
+      out.rij.push_back(all.rij[k]);
+      out.r.push_back(all.r[k]);
+      out.W.push_back(all.W[k]);
+      out.gradW.push_back(all.gradW[k]);
+    }
+    out.offset[i + 1] = static_cast<int>(out.j.size());
+  }
+}
+}  // namespace
+
+template <int D>
+SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Kernel<D>& kernel)
+    : p_(p),
+      kernel_(kernel),
+      h_(p.smoothing_length),
+      g_(p.gravity<D>()),
+      body_(p),
+      verlet_(kernels::support_of(kernel), 0.5 * p.spacing) {
+  if (p.mode != Mode::SoilWater) throw std::logic_error("soil-water scheme needs NNB = 3");
+  if (!p.gauges.empty())
+    throw InputError({"2.dat", 0, "GAUGE"},
+                     "force gauges are not measured in the soil-water mode yet; remove them");
+  eos_ = {p.density, p.sound_speed, p.tait_gamma};
+  elastic_ = physics::elastic_moduli(p.young, p.poisson);
+  av_soil_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
+  av_water_ = {p.artificial_viscosity, 0.0, 0.01, h_};
+  // The drag takes g as the unit of the hydraulic conductivity k: the scene's gravity, or
+  // 9.81 m/s2 in a scene without it.
+  const double gk = norm(p.gravity<D>()) > 0 ? norm(p.gravity<D>()) : 9.81;
+  drag_ = p.porosity * p.porosity * p.density * gk / p.permeability;
+  rho_soil_wall_ = (1 - p.porosity) * p.soil_density;
+  c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / rho_soil_wall_);
+}
+
+template <int D>
+std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
+  std::vector<std::string> t = {
+      "phases: water (material 1) and soil (material 2), overlapping; pair lists water-water, "
+      "soil-soil, water-soil",
+      "water: continuity of the partial density n rho_w (2.55), Tait (6.2) on rho / n, gamma " +
+          term_number(eos_.gamma) + ", c0 " + term_number(eos_.c0) + " m/s; walls by Adami et al. 2012",
+      "water: delta-SPH density diffusion " + term_number(p_.density_diffusion) + " (Molteni 2009)",
+      "water: -grad p / rho_w (2.22, volume form)" +
+          (av_water_.a > 0 ? ", Monaghan artificial viscosity alpha " + term_number(av_water_.a)
+                           : std::string()),
+      "soil: elastic, E " + term_number(p_.young) + " Pa, nu " + term_number(p_.poisson) +
+          " (6.3-6.5), Jaumann rate, continuity (2.55) of (1 - n) rho_s",
+      "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
+          term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
+      "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
+          term_number(p_.permeability) + " m/s: implicit pair by pair, half a step before and after",
+      "velocity Verlet (2.121-2.124)"};
+  if (body_.varies()) t.push_back(body_.describe());
+  return t;
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::build_pairs(const Particles& s) {
+  verlet_.update(s.x, &wall_mask_);
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, all_);
+  const std::vector<char>& ph = phase_;
+  filter_pairs(all_, [&](int i, int j) {
+    return (ph[i] == kWater && ph[j] != kSoil) || (ph[i] == kWall && ph[j] == kWater);
+  }, water_);
+  filter_pairs(all_, [&](int i, int j) {
+    return (ph[i] == kSoil && ph[j] != kWater) || (ph[i] == kWall && ph[j] == kSoil);
+  }, soil_);
+  filter_pairs(all_, [&](int i, int j) {
+    return (ph[i] == kWater && ph[j] == kSoil) || (ph[i] == kSoil && ph[j] == kWater);
+  }, cross_);
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::phase_views(const Particles& s) {
+  const int n = s.size();
+  nloc_.assign(n, 1.0);
+  rho_w_.resize(n);
+  m_s_.resize(n);
+  rho_s_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] == kWater) {
+      double support = 0.0, weighted = 0.0;
+      for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
+        const int j = cross_.j[k];
+        const double Vj = s.m[j] / std::max(s.rho[j], 1e-3 * rho_soil_wall_);
+        const double nj = std::clamp(1.0 - s.rho[j] / p_.soil_density, 0.0, 1.0);
+        support += Vj * cross_.W[k];
+        weighted += Vj * nj * cross_.W[k];
+      }
+      nloc_[i] = std::max(physics::mixture_porosity(support, weighted), 0.5 * p_.porosity);
+      rho_w_[i] = s.rho[i] / nloc_[i];
+    } else if (phase_[i] == kWall) {
+      rho_w_[i] = std::max(s.rho[i], 1e-3 * p_.density);
+    } else {
+      rho_w_[i] = p_.density;
+    }
+    if (phase_[i] == kWall) {
+      m_s_[i] = m_soil_wall_;
+      rho_s_[i] = rho_soil_wall_;
+    } else {
+      m_s_[i] = s.m[i];
+      rho_s_[i] = std::max(s.rho[i], 1e-3 * rho_soil_wall_);
+    }
+  }
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
+  g_ = body_.at(time);
+  if (!s.has_pressure() || !s.has_stress())
+    throw std::logic_error("soil-water scheme needs the pressure and the stress fields");
+  const int n = s.size();
+  phase_.assign(n, kWall);
+  water_mask_.assign(n, 0);
+  soil_mask_.assign(n, 0);
+  wall_mask_.assign(n, 0);
+  int walls = 0;
+  double wall_mass = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (s.is_boundary(i)) {
+      wall_mask_[i] = 1;
+      ++walls;
+      wall_mass = s.m[i];
+      continue;
+    }
+    if (s.pmat[i] == 1) phase_[i] = kWater, water_mask_[i] = 1;
+    else if (s.pmat[i] == 2) phase_[i] = kSoil, soil_mask_[i] = 1;
+    else
+      throw InputError({"1.dat", 0, "pmat"},
+                       "particle " + std::to_string(s.id[i]) + " has material " +
+                           std::to_string(s.pmat[i]) +
+                           ": the soil-water mode has 1 (water) and 2 (soil)");
+  }
+  // A wall particle weighs a water particle of the lattice (fc); the soil sees it as one of
+  // its own, of the skeleton's lattice mass and partial density.
+  m_soil_wall_ = walls ? wall_mass * rho_soil_wall_ / p_.density : 0.0;
+  if (eos_.c0 <= 0) eos_.c0 = physics::reference_sound_speed(s, g_);
+  c_.assign(n, 0.0);
+  for (int i = 0; i < n; ++i) c_[i] = phase_[i] == kSoil ? c_soil_ : eos_.c0;
+  v_prescribed_ = s.v;
+  verlet_.invalidate();
+  build_pairs(s);
+  phase_views(s);
+  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_);
+  accelerations(s);
+  if (static_cast<int>(s.a.size()) == n) {
+    // A restart continues with the acceleration the unbroken run had (see SolidExplicit).
+    for (int i = 0; i < n; ++i)
+      if (!wall_mask_[i]) acc_[i] = s.a[i];
+  }
+}
+
+template <int D>
+StepBound SoilWaterCoupledOf<D>::stable_step(const Particles& s) const {
+  double vmax = 0.0;
+  for (int i = 0; i < s.size(); ++i)
+    if (!s.is_boundary(i)) vmax = std::max(vmax, norm(s.v[i]));
+  BoundInput in;
+  in.h = h_;
+  in.signal_speed = std::max(eos_.c0, c_soil_) + vmax;
+  in.acceleration = std::max(body_.largest(), max_acc_);
+  in.explicit_viscosity = false;
+  StepBound b = time_step_bound(in);
+  if (b.limit.rfind("CFL", 0) == 0)
+    b.limit = c_soil_ > eos_.c0 ? "soil elastic wave CFL 0.4 h/(c + |v|)"
+                                : "water sound speed CFL 0.4 h/(c0 + |v|)";
+  return b;
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::update_densities(Particles& s, double dt) {
+  const int n = s.size();
+  drho_.assign(n, 0.0);
+  // Continuity in the volume form: d rho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad W_ij, V_j
+  // the mixture volume of j as its own phase sees it (walls: as water, as soil).
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] == kWall) continue;
+    const bool water = phase_[i] == kWater;
+    const neighbors::PairListOf<V>& pl = water ? water_ : soil_;
+    const std::vector<V>& v = water ? s.v : v_seen_;
+    double sum = 0.0;
+    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
+      const int j = pl.j[k];
+      const double Vj = water ? s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j])
+                              : m_s_[j] / rho_s_[j];
+      sum += Vj * dot(v[i] - v[j], pl.gradW[k]);
+    }
+    drho_[i] = s.rho[i] * sum;
+  }
+  if (p_.density_diffusion > 0) {
+    // delta-SPH (Molteni and Colagrossi 2009) on the water's intrinsic density, the partial
+    // density taking its share n of it; inside the soil its volumes m / rho_w are n times the
+    // mixture's, so the term is n times weaker there.
+    const physics::DensityDiffusionOf<D> dd{p_.density_diffusion, h_, eos_.c0, p_.density, g_};
+    std::vector<double> diff(n, 0.0);
+    physics::add_density_diffusion(dd, s, water_, rho_w_, diff);
+    for (int i = 0; i < n; ++i)
+      if (phase_[i] == kWater) drho_[i] += nloc_[i] * diff[i];
+  }
+  for (int i = 0; i < n; ++i)
+    if (phase_[i] != kWall) s.rho[i] += dt * drho_[i];
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
+  const int n = s.size();
+  physics::velocity_gradient(soil_, m_s_, rho_s_, v_seen_, wall_mask_, L_);
+  StressFields& st = s.stress;
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] != kSoil) continue;
+    const Stress s0 = physics::stress_at<D>(st, i);
+    Stress s1 = physics::jaumann_step(s0, L_[i], dt, physics::RotationScheme::Strang,
+                                      [&](const Stress& a, const Strain& de) {
+                                        return physics::linear_elastic_update(elastic_, a, de);
+                                      });
+    if (!physics::finite(s1)) s1 = s0;
+    physics::store_stress(st, i, s1);
+    physics::add_strain(st, i, physics::strain_rate(L_[i]) * dt);
+  }
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
+  const int n = s.size();
+  // Water pressure (6.2) from the intrinsic density; the walls' pressure from the water.
+  for (int i = 0; i < n; ++i)
+    if (phase_[i] == kWater) s.p[i] = physics::tait_pressure(eos_, rho_w_[i]);
+  physics::wall_pressure(s, water_, eos_, g_, s.p, rho_w_);
+  // The walls' effective stress from the soil next to them, carried along the buoyant weight.
+  bool any_water = false;
+  for (int i = 0; i < n && !any_water; ++i) any_water = phase_[i] == kWater;
+  const V g_soil = any_water ? g_ * (1.0 - p_.density / p_.soil_density) : g_;
+  physics::extrapolate_wall_stress(s, soil_, rho_s_, g_soil, wall_mask_);
+
+  acc_.assign(n, V{});
+  std::vector<double> pore(n, 0.0);
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] == kWater) {
+      // -grad p / rho_w, the volume form sum_j V_j (p_i + p_j) grad W: V_j of a water
+      // particle is its mixture volume m / (n rho_w), so the form holds across the soil's edge.
+      V a;
+      for (int k = water_.offset[i]; k < water_.offset[i + 1]; ++k) {
+        const int j = water_.j[k];
+        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
+        a -= water_.gradW[k] * (Vj * (s.p[i] + s.p[j]));
+      }
+      acc_[i] = a / rho_w_[i];
+    } else if (phase_[i] == kSoil) {
+      // Pore pressure at the soil particle (Shepard average of the water and the walls around
+      // it) and its gradient, in the difference form that a uniform pressure leaves at zero.
+      double sw = 0.0, sp = 0.0;
+      auto each_water = [&](auto&& f) {
+        for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) f(cross_, k);
+        for (int k = soil_.offset[i]; k < soil_.offset[i + 1]; ++k)
+          if (phase_[soil_.j[k]] == kWall) f(soil_, k);
+      };
+      each_water([&](const neighbors::PairListOf<V>& pl, int k) {
+        const int j = pl.j[k];
+        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
+        sw += Vj * pl.W[k];
+        sp += Vj * pl.W[k] * s.p[j];
+      });
+      const double pbar = sw > 0 ? sp / sw : 0.0;
+      V grad;
+      each_water([&](const neighbors::PairListOf<V>& pl, int k) {
+        const int j = pl.j[k];
+        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
+        grad += pl.gradW[k] * (Vj * (s.p[j] - pbar));
+      });
+      pore[i] = pbar;
+      acc_[i] = grad * (-1.0 / p_.soil_density);
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    if (phase_[i] == kSoil) s.p[i] = pore[i];
+  physics::add_stress_divergence(soil_, m_s_, rho_s_, s.stress, soil_mask_, acc_);
+  if (av_soil_.a > 0 || av_soil_.b > 0)
+    physics::add_monaghan_viscosity(av_soil_, soil_, m_s_, rho_s_, v_seen_, c_, soil_mask_, acc_);
+  if (av_water_.a > 0)
+    physics::add_monaghan_viscosity(av_water_, water_, s.m, rho_w_, s.v, c_, water_mask_, acc_);
+  double amax = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] == kWall) continue;
+    amax = std::max(amax, norm(acc_[i]));
+    acc_[i] += g_;
+  }
+  max_acc_ = amax;
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
+  // Pair by pair, each soil particle with each water neighbour: the exact two-body solution
+  // of m_i dv_i/dt = c (v_j - v_i), m_j dv_j/dt = c (v_i - v_j) over dt, c = C V_i V_j W_ij.
+  // Sequential: pairs sharing a particle see each other's update (a Gauss-Seidel sweep), and
+  // every impulse is given to both particles of its pair, so momentum is kept to round-off.
+  const int n = s.size();
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] != kSoil) continue;
+    const double Vi = s.m[i] / rho_s_[i];
+    for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
+      const int j = cross_.j[k];
+      const double Vj = s.m[j] / s.rho[j];
+      const double c = drag_ * Vi * Vj * cross_.W[k];
+      const double mi = s.m[i], mj = s.m[j];
+      const double f = -std::expm1(-c * (1.0 / mi + 1.0 / mj) * dt);   // 1 - exp(-...)
+      const V J = (s.v[j] - s.v[i]) * (f * mi * mj / (mi + mj));
+      s.v[i] += J / mi;
+      s.v[j] -= J / mj;
+    }
+  }
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double time,
+                                    StepReport& /*report*/) {
+  const int n = s.size();
+  if (static_cast<int>(acc_.size()) != n) throw std::logic_error("soil-water scheme: prepare first");
+  g_ = body_.at(time + dt);
+  apply_drag(s, 0.5 * dt);
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] != kWall) {
+      s.v[i] += acc_[i] * (0.5 * dt);
+      s.x[i] += s.v[i] * dt;
+    } else {
+      s.x[i] += v_prescribed_[i] * dt;
+    }
+  }
+  build_pairs(s);
+  phase_views(s);
+  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_);
+  update_densities(s, dt);
+  phase_views(s);   // the intrinsic densities of the new partial densities
+  update_soil_stress(s, dt);
+  accelerations(s);
+  for (int i = 0; i < n; ++i)
+    if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
+  apply_drag(s, 0.5 * dt);
+  for (int i = 0; i < n; ++i) {
+    if (phase_[i] == kWall) continue;
+    if (!(std::isfinite(s.rho[i]) && finite(s.v[i]) && finite(acc_[i])))
+      throw NumericalError(step, time + dt, s.id[i],
+                           "non-finite density, velocity or acceleration in the soil-water scheme");
+    if (phase_[i] == kWater && norm(s.v[i]) > 0.5 * eos_.c0) {
+      std::ostringstream os;
+      os << "water speed " << norm(s.v[i]) << " m/s is more than half the sound speed c0 = "
+         << eos_.c0 << " m/s (set sound_speed to at least 10 times the largest speed)";
+      throw NumericalError(step, time + dt, s.id[i], os.str());
+    }
+    if (phase_[i] == kWater && (rho_w_[i] <= 0.5 * p_.density || rho_w_[i] >= 1.5 * p_.density)) {
+      std::ostringstream os;
+      os << "water density " << rho_w_[i] << " kg/m3 (intrinsic, rho / n) is more than 50 % off rho_w = "
+         << p_.density << " kg/m3: the flow is faster than the sound speed c0 = " << eos_.c0
+         << " m/s allows";
+      throw NumericalError(step, time + dt, s.id[i], os.str());
+    }
+  }
+  s.a.assign(acc_.begin(), acc_.end());
+}
+
+template <int D>
+void SoilWaterCoupledOf<D>::prepare_output(Particles& s) {
+  // The free-surface flag of the water: a Shepard sum of its phase below BETA.
+  const int n = s.size();
+  for (int i = 0; i < n; ++i) {
+    s.free_surface[i] = 0;
+    if (phase_[i] != kWater) continue;
+    double sum = water_.W0 * s.m[i] / s.rho[i];
+    for (int k = water_.offset[i]; k < water_.offset[i + 1]; ++k) {
+      const int j = water_.j[k];
+      sum += water_.W[k] * s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
+    }
+    s.free_surface[i] = sum < p_.free_surface_beta;
+  }
+}
+
+template class SoilWaterCoupledOf<2>;
+template class SoilWaterCoupledOf<3>;
+
+}  // namespace sph::schemes

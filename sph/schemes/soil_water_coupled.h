@@ -1,0 +1,106 @@
+#pragma once
+// The soil-water coupled scheme (NNB = 3, book 6.1.4): water particles (material 1) and soil
+// particles (material 2) that may occupy the same positions (6.2.3), each phase with its own
+// pair lists (water-water and water-wall, soil-soil and soil-wall, water-soil), exchanging
+// the drag of Biot's mixture theory (eqs. 6.6-6.7). Momentum equations of the two phases, per
+// unit volume of the mixture (n the porosity, rho_w and rho_s the water's and the grains'
+// densities, sigma' the soil's effective stress, p the water pressure):
+//   water  n rho_w       dv_w/dt = -n grad p               + n rho_w g       - R
+//   soil   (1-n) rho_s   dv_s/dt = div sigma' - (1-n) grad p + (1-n) rho_s g + R
+//   R = n^2 rho_w g / k (v_w - v_s)   (eqs. 6.6-6.7, k the permeability [m/s])
+// so that the mixture feels -grad p + div sigma' + rho_mix g, a soil at rest under still water
+// carries its buoyant weight (1-n)(rho_s - rho_w) g, and water seeping through a soil at rest
+// reaches Darcy's flux n (v_w - v_s) = k i. The book writes the drag only; the pressure terms
+// are those of the mixture theory it cites (Biot 1941; the SPH form of Bui et al. 2007).
+//
+// Per particle the water carries its partial density n rho_w (continuity, eq. 2.55 in the
+// volume form rho_i sum_j V_j (v_i - v_j) . grad W), and its pressure is the Tait pressure
+// (6.2) of the intrinsic density rho / n, with n the local porosity 1 - sum_soil V_j W_ij
+// (1 outside the soil, the soil's n inside). The soil is the elastic law of eqs. 6.3-6.5
+// (plane strain in 2D, full tensors in 3D) on its partial density (1 - n) rho_s.
+//
+// Step: velocity Verlet for both phases (as the solid scheme), with the drag applied before
+// and after it over half a step each (Strang splitting). The drag is implicit pair by pair:
+// each soil-water pair's relative velocity relaxes by exp(-c_ij (1/m_i + 1/m_j) dt/2), with
+// c_ij = R-coefficient V_i V_j W_ij, and the pair's two particles receive equal and opposite
+// impulses. Momentum is kept to round-off, and no permeability bounds the step: at k -> 0 the
+// phases move together, as they should.
+#include <string>
+#include <vector>
+
+#include "sph/config/parameters.h"
+#include "sph/kernels/kernels.h"
+#include "sph/neighbors/pair_list.h"
+#include "sph/neighbors/verlet_list.h"
+#include "sph/physics/artificial_viscosity_monaghan.h"
+#include "sph/physics/body_force.h"
+#include "sph/physics/equation_of_state_tait.h"
+#include "sph/physics/jaumann_rate.h"
+#include "sph/physics/linear_elastic.h"
+#include "sph/physics/stress3.h"
+#include "sph/schemes/scheme.h"
+
+namespace sph::schemes {
+
+template <int D>
+class SoilWaterCoupledOf : public SchemeOf<D> {
+ public:
+  using V = Vec<D>;
+  using Particles = ParticleSetOf<D>;
+  using Stress = physics::StressOf<D>;
+  using Strain = physics::StrainOf<D>;
+  SoilWaterCoupledOf(const Parameters& p, const kernels::Kernel<D>& kernel);
+  std::string name() const override {
+    return "soil-water coupled (6.1.4): Tait water, elastic soil, Biot drag, velocity Verlet";
+  }
+  std::vector<std::string> terms() const override;
+  void prepare(Particles& s, double time) override;
+  StepBound stable_step(const Particles& s) const override;
+  void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
+  void prepare_output(Particles& s) override;
+  const std::vector<V>& gauge_forces() const override { return gauge_force_; }
+
+  // The drag coefficient n^2 rho_w g / k [kg/(m3 s)].
+  double drag_coefficient() const { return drag_; }
+
+ private:
+  void build_pairs(const Particles& s);
+  // Porosity at the water particles, intrinsic densities, the walls as each phase sees them.
+  void phase_views(const Particles& s);
+  void update_densities(Particles& s, double dt);
+  void update_soil_stress(Particles& s, double dt);
+  void accelerations(Particles& s);
+  void apply_drag(Particles& s, double dt);
+
+  Parameters p_;
+  kernels::Kernel<D> kernel_;
+  double h_;
+  V g_;
+  physics::BodyForceOf<D> body_;
+  physics::TaitEOS eos_;
+  physics::ElasticModuli elastic_;
+  physics::MonaghanViscosity av_soil_, av_water_;
+  double drag_ = 0.0;           // n^2 rho_w g / k
+  double c_soil_ = 0.0;         // P-wave speed of the skeleton [m/s]
+  double max_acc_ = 0.0;
+  double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
+  neighbors::VerletListOf<V> verlet_;
+  neighbors::PairListOf<V> all_, water_, soil_, cross_;
+  std::vector<char> phase_;     // 0 wall, 1 water, 2 soil
+  std::vector<char> water_mask_, soil_mask_, wall_mask_;
+  std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
+  std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
+  std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
+  std::vector<double> c_, drho_;
+  std::vector<V> v_prescribed_, v_seen_, acc_;
+  std::vector<physics::VelocityGradientOf<D>> L_;
+  std::vector<V> gauge_force_;
+};
+
+using SoilWaterCoupled = SoilWaterCoupledOf<2>;
+using SoilWaterCoupled3 = SoilWaterCoupledOf<3>;
+
+extern template class SoilWaterCoupledOf<2>;
+extern template class SoilWaterCoupledOf<3>;
+
+}  // namespace sph::schemes
