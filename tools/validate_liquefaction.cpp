@@ -7,6 +7,11 @@
 //       (NNB 3): the soil's effective vertical stress against the buoyant weight
 //       (1 - n)(rho_s - rho_w) g (H_s - y), the water pressure against rho_w g (H_w - y), and
 //       the drift of both phases, over the last frame;
+//   validate_liquefaction drag DIR   a free mixture block without gravity whose water starts
+//       with a velocity the soil has not (NNB 3): the relative velocity of the interior against
+//       the exact exp(-lambda t), lambda = n^2 rho_w g / k (1 / (n rho_w) + 1 / ((1 - n) rho_s))
+//       (eqs. 6.6-6.7), judged, and the change of the total momentum (masses from FC.DAT),
+//       reported;
 // DIR holds 2.dat, MOVE.MGF and STEP.DAT of a run. Results go to stdout; --series FILE writes
 // the compared surfaces; --max-error E makes the exit status 3 when the main error (the
 // profile's RMS against the lubrication surface over the run, relative to the levelled
@@ -24,6 +29,7 @@
 #include "sph/io/atomic_file.h"
 #include "sph/io/column_table.h"
 #include "sph/io/parameters_file.h"
+#include "sph/io/state_file.h"
 
 namespace {
 
@@ -317,9 +323,74 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   return 0;
 }
 
+int drag(const std::string& dir, sph::cli::Parser& cli) {
+  const double bound = cli.get_double("--max-error", -1);
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  if (par.mode != sph::Mode::SoilWater || par.dimension != 2)
+    throw sph::InputError({dir + "/2.dat", 0, "NNB"}, "drag compares a 2D soil-water run (NNB 3)");
+  sph::io::StateHeader header;
+  const sph::ParticleSet fc =
+      sph::io::read_state<2>(dir + "/FC.DAT", par.mode, par.particle_count, header, false);
+  const double n = par.porosity;
+  const double gk = std::hypot(par.gx, par.gy) > 0 ? std::hypot(par.gx, par.gy) : 9.81;
+  const double C = n * n * par.density * gk / par.permeability;
+  const double lambda = C * (1.0 / (n * par.density) + 1.0 / ((1 - n) * par.soil_density));
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
+            cy = move.require("y"), cvx = move.require("vx"), cvy = move.require("vy");
+  // The interior: farther than a kernel support from the block's edges at the start.
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (const auto& r : move.blocks().front().rows) {
+    x0 = std::min(x0, r[cx]); x1 = std::max(x1, r[cx]);
+    y0 = std::min(y0, r[cy]); y1 = std::max(y1, r[cy]);
+  }
+  const double e = 2.4 * par.smoothing_length;
+  double dv0 = 0, err_max = 0, p0x = 0, p0y = 0, dp_max = 0, pscale = 0;
+  std::printf("# drag %s: C = n^2 rho_w g / k = %.5g kg/(m3 s), lambda = %.5g 1/s (k %.3g m/s)\n",
+              dir.c_str(), C, lambda, par.permeability);
+  std::printf("# columns: time[s] dv_sph[m/s] dv_exact[m/s] relative_error momentum_change\n");
+  bool first = true;
+  for (const auto& b : move.blocks()) {
+    double vw = 0, vs = 0, px = 0, py = 0, ps = 0;
+    int nw = 0, ns = 0;
+    for (const auto& r : b.rows) {
+      const int id = static_cast<int>(r[cid]);
+      const double m = fc.m[id - 1];
+      px += m * r[cvx];
+      py += m * r[cvy];
+      ps += m * std::hypot(r[cvx], r[cvy]);
+      if (r[cx] < x0 + e || r[cx] > x1 - e || r[cy] < y0 + e || r[cy] > y1 - e) continue;
+      if (r[cpm] == 1) vw += r[cvx], ++nw;
+      if (r[cpm] == 2) vs += r[cvx], ++ns;
+    }
+    if (!nw || !ns) throw sph::InputError({move.path(), 0, "pmat"}, "no interior water or soil");
+    const double dv = vw / nw - vs / ns;
+    if (first) { dv0 = dv; p0x = px; p0y = py; pscale = ps; first = false; }
+    const double exact = dv0 * std::exp(-lambda * b.time);
+    // Judged while the relative velocity is above 1 % of its start (below, round-off rules).
+    const double rel = std::abs(dv - exact) / std::abs(dv0);
+    if (std::abs(exact) > 0.01 * std::abs(dv0)) err_max = std::max(err_max, rel);
+    const double dp = std::hypot(px - p0x, py - p0y) / std::max(pscale, 1e-300);
+    dp_max = std::max(dp_max, dp);
+    std::printf("%.5g %.6g %.6g %.5f %.3g\n", b.time, dv, exact, rel, dp);
+  }
+  std::printf("relative_velocity_error_max %.5f (of the initial relative velocity)\n", err_max);
+  std::printf("momentum_change_max %.3g (of the initial sum of m |v|)\n", dp_max);
+  // The drag alone keeps momentum to round-off (tests/unit/physics/drag_biot_test.cpp); the
+  // change reported here comes from the pressure terms at the block's edges, where the porosity
+  // differs between neighbours and the -n grad p split of the mixture is not pairwise
+  // antisymmetric (docs/validation-liquefaction.md).
+  if (bound > 0 && !(err_max <= bound)) {
+    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err_max, bound);
+    return 3;
+  }
+  return 0;
+}
+
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_liquefaction", "tilted-layer|submerged DIR [options]",
+      "validate_liquefaction", "tilted-layer|submerged|drag DIR [options]",
       "Validation measures of a liquefied-soil run in DIR (2.dat, MOVE.MGF, STEP.DAT).",
       {{"--series", "", "FILE", "write the compared surfaces to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
@@ -327,13 +398,14 @@ int body(int argc, char** argv) {
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (tilted-layer, submerged) and a run folder");
+    cli.problem("expected a case (tilted-layer, submerged, drag) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
   if (what == "tilted-layer") return tilted_layer(dir, cli);
   if (what == "submerged") return submerged(dir, cli);
-  cli.problem("unknown case '" + what + "' (tilted-layer, submerged)");
+  if (what == "drag") return drag(dir, cli);
+  cli.problem("unknown case '" + what + "' (tilted-layer, submerged, drag)");
   cli.finish();
   return 2;
 }

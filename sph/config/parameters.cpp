@@ -114,6 +114,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kSoilWater, true, REAL(porosity)},
       {"PERM", "permeability", "m/s", "soil-water: permeability (hydraulic conductivity) k of the soil",
        FieldKind::Real, kSoilWater, true, REAL(permeability)},
+      {"GAMMAREF", "shear_strain_reference", "-", "soil-water: reference shear strain of the modulus decay E0 / (1 + gamma / gamma_ref) (Hardin and Drnevich 1972), 0 = none",
+       FieldKind::Real, kSoilWater, false, REAL(shear_strain_reference)},
       {"COHESION", "cohesion", "Pa", "cohesion c", FieldKind::Real, kFriction, false,
        REAL(cohesion)},
       {"PHI", "friction_angle", "deg", "internal friction angle", FieldKind::Real, kFriction,
@@ -255,6 +257,7 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.av_alpha >= 0 && p.av_beta >= 0 && p.av_eps > 0, "AVA/AVB/AVK",
          "a, b must not be negative and k must be positive");
     need(p.k0 >= 0, "K0", "must not be negative");
+    need(p.shear_strain_reference >= 0, "GAMMAREF", "must not be negative (0: no decay)");
   }
   if (p.mode == Mode::Bingham || p.mode == Mode::DruckerPrager) {
     need(p.cohesion >= 0, "COHESION", "must not be negative");

@@ -117,6 +117,10 @@ struct Parameters {
   double soil_density = 2650.0;     // rho_s, the grains [kg/m3]
   double porosity = 0.4;            // n [-] (Table 6.2 prints it as "e")
   double permeability = 1.0e-4;     // k, hydraulic conductivity [m/s]
+  // The soil's modulus decaying with shear strain (book 6.2.3, "the elastic module decayed";
+  // Hardin and Drnevich 1972): E = E0 / (1 + gamma / gamma_ref), gamma the accumulated shear
+  // strain; 0: no decay.
+  double shear_strain_reference = 0.0;
 
   std::vector<Track> tracks;
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]

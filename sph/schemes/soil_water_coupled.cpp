@@ -8,6 +8,7 @@
 #include "sph/core/error.h"
 #include "sph/neighbors/parallel_threshold.h"
 #include "sph/physics/density_diffusion_molteni2009.h"
+#include "sph/physics/drag_biot.h"
 #include "sph/physics/mixture_porosity.h"
 #include "sph/physics/solid_boundary.h"
 #include "sph/physics/stress_divergence.h"
@@ -68,6 +69,7 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
   // 9.81 m/s2 in a scene without it.
   const double gk = norm(p.gravity<D>()) > 0 ? norm(p.gravity<D>()) : 9.81;
   drag_ = p.porosity * p.porosity * p.density * gk / p.permeability;
+  gamma_ref_ = p.shear_strain_reference;
   rho_soil_wall_ = (1 - p.porosity) * p.soil_density;
   c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / rho_soil_wall_);
 }
@@ -84,7 +86,11 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
           (av_water_.a > 0 ? ", Monaghan artificial viscosity alpha " + term_number(av_water_.a)
                            : std::string()),
       "soil: elastic, E " + term_number(p_.young) + " Pa, nu " + term_number(p_.poisson) +
-          " (6.3-6.5), Jaumann rate, continuity (2.55) of (1 - n) rho_s",
+          " (6.3-6.5)" +
+          (gamma_ref_ > 0 ? ", decaying as E / (1 + gamma / " + term_number(gamma_ref_) +
+                                ") (Hardin and Drnevich 1972)"
+                          : std::string()) +
+          ", Jaumann rate, continuity (2.55) of (1 - n) rho_s",
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
@@ -251,13 +257,23 @@ void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kSoil) continue;
     const Stress s0 = physics::stress_at<D>(st, i);
+    // The modulus of the strain reached so far (Hardin and Drnevich 1972; the secant modulus of
+    // the hyperbolic law, used as the increment's modulus).
+    const physics::ElasticModuli el =
+        gamma_ref_ > 0
+            ? physics::elastic_moduli(p_.young / (1.0 + st.plastic_strain[i] / gamma_ref_), p_.poisson)
+            : elastic_;
     Stress s1 = physics::jaumann_step(s0, L_[i], dt, physics::RotationScheme::Strang,
                                       [&](const Stress& a, const Strain& de) {
-                                        return physics::linear_elastic_update(elastic_, a, de);
+                                        return physics::linear_elastic_update(el, a, de);
                                       });
     if (!physics::finite(s1)) s1 = s0;
     physics::store_stress(st, i, s1);
-    physics::add_strain(st, i, physics::strain_rate(L_[i]) * dt);
+    const Strain de = physics::strain_rate(L_[i]) * dt;
+    physics::add_strain(st, i, de);
+    // Accumulated shear strain (engineering, sqrt(2 e:e) of the deviatoric increment): the
+    // decay's gamma, written as epsp.
+    st.plastic_strain[i] += std::sqrt(2.0 * physics::contract(physics::strain_deviator(de)));
   }
 }
 
@@ -332,25 +348,11 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
 
 template <int D>
 void SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
-  // Pair by pair, each soil particle with each water neighbour: the exact two-body solution
-  // of m_i dv_i/dt = c (v_j - v_i), m_j dv_j/dt = c (v_i - v_j) over dt, c = C V_i V_j W_ij.
-  // Sequential: pairs sharing a particle see each other's update (a Gauss-Seidel sweep), and
-  // every impulse is given to both particles of its pair, so momentum is kept to round-off.
   const int n = s.size();
-  for (int i = 0; i < n; ++i) {
-    if (phase_[i] != kSoil) continue;
-    const double Vi = s.m[i] / rho_s_[i];
-    for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
-      const int j = cross_.j[k];
-      const double Vj = s.m[j] / s.rho[j];
-      const double c = drag_ * Vi * Vj * cross_.W[k];
-      const double mi = s.m[i], mj = s.m[j];
-      const double f = -std::expm1(-c * (1.0 / mi + 1.0 / mj) * dt);   // 1 - exp(-...)
-      const V J = (s.v[j] - s.v[i]) * (f * mi * mj / (mi + mj));
-      s.v[i] += J / mi;
-      s.v[j] -= J / mj;
-    }
-  }
+  volume_.resize(n);
+  for (int i = 0; i < n; ++i)
+    volume_[i] = phase_[i] == kSoil ? s.m[i] / rho_s_[i] : s.m[i] / std::max(s.rho[i], 1e-300);
+  physics::apply_biot_drag(cross_, soil_mask_, s.m, volume_, drag_, dt, s.v);
 }
 
 template <int D>

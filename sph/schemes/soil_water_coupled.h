@@ -81,6 +81,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   physics::ElasticModuli elastic_;
   physics::MonaghanViscosity av_soil_, av_water_;
   double drag_ = 0.0;           // n^2 rho_w g / k
+  double gamma_ref_ = 0.0;      // modulus decay (0: none)
   double c_soil_ = 0.0;         // P-wave speed of the skeleton [m/s]
   double max_acc_ = 0.0;
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
@@ -91,7 +92,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
-  std::vector<double> c_, drho_;
+  std::vector<double> c_, drho_, volume_;
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;
   std::vector<V> gauge_force_;

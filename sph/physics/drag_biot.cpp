@@ -1,0 +1,33 @@
+#include "sph/physics/drag_biot.h"
+
+#include <cmath>
+
+namespace sph::physics {
+
+template <class V>
+void apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vector<char>& soil,
+                     const std::vector<double>& m, const std::vector<double>& volume,
+                     double coefficient, double dt, std::vector<V>& v) {
+  const int n = cross.size();
+  for (int i = 0; i < n; ++i) {
+    if (!soil[i]) continue;
+    for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
+      const int j = cross.j[k];
+      const double c = coefficient * volume[i] * volume[j] * cross.W[k];
+      const double mi = m[i], mj = m[j];
+      const double f = -std::expm1(-c * (1.0 / mi + 1.0 / mj) * dt);   // 1 - exp(-...)
+      const V J = (v[j] - v[i]) * (f * mi * mj / (mi + mj));
+      v[i] += J / mi;
+      v[j] -= J / mj;
+    }
+  }
+}
+
+template void apply_biot_drag(const neighbors::PairListOf<Vec2>&, const std::vector<char>&,
+                              const std::vector<double>&, const std::vector<double>&, double,
+                              double, std::vector<Vec2>&);
+template void apply_biot_drag(const neighbors::PairListOf<Vec3>&, const std::vector<char>&,
+                              const std::vector<double>&, const std::vector<double>&, double,
+                              double, std::vector<Vec3>&);
+
+}  // namespace sph::physics

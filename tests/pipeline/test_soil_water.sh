@@ -1,0 +1,42 @@
+#!/bin/sh
+# The soil-water coupled mode (NNB 3, book 6.1.4) against exact answers
+# (docs/validation-liquefaction.md):
+#  - a saturated soil layer at rest under water (data/soil-water-rest, 1 s): the effective
+#    vertical stress within 2 % RMS of the buoyant weight (1 - n)(rho_s - rho_w) g (H_s - y)
+#    (the issue's bound; measured 0.05 %), the water pressure within 3 % of rho_w g (H_w - y)
+#    (1.0 %), and no drift: both phases below 0.1 % of sqrt(g H) (2e-6 and 5e-4 m/s);
+#  - the drag of eqs. 6.6-6.7 on a free block (data/soil-water-drag, 0.3 s): the relative
+#    velocity within 2 % of exp(-lambda t) (0.43 %);
+#  - a stiff drag (k = 1e-7 m/s, lambda dt = 5e3) runs without NaN and holds the phases together;
+#  - a porosity out of range, a third material, and an overlap outside this mode are refused.
+set -eu
+B=$1; S=$2
+. "$S/bench/common.sh"
+. "$S/tests/pipeline/refusal.sh"
+W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-sw.XXXXXX")
+trap 'rm -rf "$W"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+run_scene "$B" "$S/data/soil-water-rest/scene.txt" "$W/rest" || fail "rest: $(tail -1 "$W/rest/dlsph.log")"
+"$B/validate_liquefaction" submerged "$W/rest" | tee "$W/rest.txt"
+awk '$1 == "effective_stress_rms" && $4 > 0.02 {print "rest: effective stress more than 2 % off"; exit 1}
+     $1 == "water_pressure_rms" && $4 > 0.03 {print "rest: water pressure more than 3 % off"; exit 1}
+     ($1 == "soil_speed_max" || $1 == "water_speed_max") && $4 > 0.001 {print "rest: " $1 " drifts"; exit 1}' "$W/rest.txt"
+
+run_scene "$B" "$S/data/soil-water-drag/scene.txt" "$W/drag" || fail "drag: $(tail -1 "$W/drag/dlsph.log")"
+"$B/validate_liquefaction" drag "$W/drag" --max-error 0.02 | tail -2
+
+run_scene "$B" "$S/data/soil-water-drag/scene.txt" "$W/stiff" permeability=1e-7 steps=200 ||
+  fail "stiff drag: $(tail -1 "$W/stiff/dlsph.log")"
+"$B/validate_liquefaction" drag "$W/stiff" > "$W/stiff.txt"
+if grep -hv '^#' "$W/stiff/MOVE.MGF" | grep -Eiq '(^| )[-+]?(nan|inf)'; then fail "stiff drag: NaN"; fi
+awk 'NF == 5 && $1 > 0 && ($2 > 1e-4 || $2 < -1e-4) {print "stiff drag: the phases part (" $2 " m/s)"; exit 1}' "$W/stiff.txt"
+
+cp "$S/data/soil-water-rest/scene.txt" "$W/bad.txt"; set_key "$W/bad.txt" porosity 0.99
+expect_refusal "porosity 0.99" "field 'porosity'" "$W/bad.txt"
+sed 's/^material 2 soil/material 3 soil/' "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
+expect_refusal "a third material" "two materials" "$W/bad.txt"
+sed 's/^mode soil-water/mode bingham/; /^soil_density\|^porosity\|^permeability\|^young\|^poisson\|^k0\|^artificial_viscosity/d' \
+  "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
+expect_refusal "overlap outside the soil-water mode" "overlaps the material contour" "$W/bad.txt"
+echo "soil-water: ok"
