@@ -12,6 +12,13 @@
 //       the exact exp(-lambda t), lambda = n^2 rho_w g / k (1 / (n rho_w) + 1 / ((1 - n) rho_s))
 //       (eqs. 6.6-6.7), judged, and the change of the total momentum (masses from FC.DAT),
 //       reported;
+//   validate_liquefaction consolidation DIR   a saturated layer that starts without effective
+//       stress (EXCESS 1), drained at its top: the settlement of its surface and the excess
+//       pore pressure isochrones against Terzaghi's series (analysis/terzaghi.h), with
+//       c_v = k / (gamma_w (1 / E_oed + n / K_w)), K_w = rho_w c0^2 (C0 must be given);
+//   validate_liquefaction fronts DIR   a soil-water flow (NNB 3): the fronts of the soil and of
+//       the water (the farthest particle along +x, less the start) over time, and how far the
+//       water runs ahead (book 6.2.3: the water runs ahead and seeps out in front);
 // DIR holds 2.dat, MOVE.MGF and STEP.DAT of a run. Results go to stdout; --series FILE writes
 // the compared surfaces; --max-error E makes the exit status 3 when the main error (the
 // profile's RMS against the lubrication surface over the run, relative to the levelled
@@ -23,6 +30,7 @@
 #include <memory>
 #include <sstream>
 
+#include "sph/analysis/terzaghi.h"
 #include "sph/analysis/thin_film.h"
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
@@ -388,9 +396,108 @@ int drag(const std::string& dir, sph::cli::Parser& cli) {
   return 0;
 }
 
+int consolidation(const std::string& dir, sph::cli::Parser& cli) {
+  const double bound = cli.get_double("--max-error", -1);
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  if (par.mode != sph::Mode::SoilWater || par.dimension != 2 || !par.excess_pore_pressure)
+    throw sph::InputError({dir + "/2.dat", 0, "EXCESS"},
+                          "consolidation compares a 2D soil-water run started with EXCESS 1");
+  if (!(par.sound_speed > 0))
+    throw sph::InputError({dir + "/2.dat", 0, "C0"}, "give the water's sound speed: K_w = rho c0^2 enters c_v");
+  const double dx = par.spacing, g = std::hypot(par.gx, par.gy), n = par.porosity;
+  const double nu = par.poisson;
+  const double e_oed = par.young * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
+  const double gamma_w = par.density * g;
+  const double k_w = par.density * par.sound_speed * par.sound_speed;
+  const double cv = sph::analysis::consolidation_coefficient(par.permeability, gamma_w, e_oed, n, k_w);
+  const double gamma_b = (1 - n) * (par.soil_density - par.density) * g;
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
+            cy = move.require("y"), cp = move.require("p");
+  // The layer from the first frame; the judged region is the middle half of its width.
+  std::map<int, double> y0;
+  double top = -1e300, bed = 1e300, xa = 1e300, xb = -1e300;
+  for (const auto& r : move.blocks().front().rows) {
+    if (r[cpm] != 2) continue;
+    y0[static_cast<int>(r[cid])] = r[cy];
+    top = std::max(top, r[cy] + 0.5 * dx);
+    bed = std::min(bed, r[cy] - 0.5 * dx);
+    xa = std::min(xa, r[cx]);
+    xb = std::max(xb, r[cx]);
+  }
+  const double H = top - bed, xm0 = xa + 0.25 * (xb - xa), xm1 = xb - 0.25 * (xb - xa);
+  const double s_final = gamma_b * H * H / (2 * e_oed);
+  std::printf("# consolidation %s: H %.4g m, E_oed %.5g Pa, K_w %.5g Pa, c_v %.5g m2/s, "
+              "final settlement %.5g m\n", dir.c_str(), H, e_oed, k_w, cv, s_final);
+  std::printf("# columns: time[s] T_v settlement_sph[m] settlement_terzaghi[m] error/final "
+              "isochrone_rms/(gamma' H)\n");
+  double err_s = 0, err_u = 0;
+  for (const auto& b : move.blocks()) {
+    const double T = cv * b.time / (H * H);
+    double wtop = -1e300;
+    for (const auto& r : b.rows)
+      if (r[cpm] == 1 && r[cx] > xm0 && r[cx] < xm1) wtop = std::max(wtop, r[cy] + 0.5 * dx);
+    double settle = 0.0, u2 = 0.0;
+    int ntop = 0, nu2 = 0;
+    for (const auto& r : b.rows) {
+      if (r[cpm] != 2 || r[cx] < xm0 || r[cx] > xm1) continue;
+      const auto it = y0.find(static_cast<int>(r[cid]));
+      if (it == y0.end()) continue;
+      if (it->second > top - dx) settle += it->second - r[cy], ++ntop;
+      const double z = (top - it->second) / H;   // initial depth below the surface, over H
+      const double u = r[cp] - gamma_w * (wtop - r[cy]);
+      const double ref = gamma_b * H * sph::analysis::terzaghi_excess_self_weight(z, T);
+      u2 += (u - ref) * (u - ref);
+      ++nu2;
+    }
+    settle = ntop ? settle / ntop : 0.0;
+    const double sref = s_final * sph::analysis::terzaghi_degree_self_weight(T);
+    const double es = std::abs(settle - sref) / s_final;
+    const double eu = std::sqrt(u2 / std::max(1, nu2)) / (gamma_b * H);
+    std::printf("%.4g %.4f %.5g %.5g %.4f %.4f\n", b.time, T, settle, sref, es, eu);
+    if (T >= 0.05 && T <= 1.0) {
+      err_s = std::max(err_s, es);
+      err_u = std::max(err_u, eu);
+    }
+  }
+  std::printf("settlement_error_max %.4f (of the final settlement, 0.05 <= T_v <= 1)\n", err_s);
+  std::printf("isochrone_error_max %.4f (RMS over the layer, of gamma' H, 0.05 <= T_v <= 1)\n", err_u);
+  const double err = std::max(err_s, err_u);
+  if (bound > 0 && !(err <= bound)) {
+    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
+    return 3;
+  }
+  return 0;
+}
+
+int fronts(const std::string& dir, sph::cli::Parser& cli) {
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  if (par.mode != sph::Mode::SoilWater)
+    throw sph::InputError({dir + "/2.dat", 0, "NNB"}, "fronts reads a soil-water run (NNB 3)");
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cpm = move.require("pmat"), cx = move.require("x");
+  std::printf("# fronts %s: farthest particle along +x of each phase [m]\n", dir.c_str());
+  std::printf("# columns: time[s] soil_front[m] water_front[m] water_ahead[m]\n");
+  double s0 = 0, w0 = 0, s = 0, w = 0;
+  bool first = true;
+  for (const auto& b : move.blocks()) {
+    s = w = -1e300;
+    for (const auto& r : b.rows) {
+      if (r[cpm] == 2) s = std::max(s, r[cx]);
+      if (r[cpm] == 1) w = std::max(w, r[cx]);
+    }
+    if (first) { s0 = s; w0 = w; first = false; }
+    std::printf("%.4g %.5g %.5g %.4g\n", b.time, s, w, w - s);
+  }
+  std::printf("soil_runout %.5g\nwater_runout %.5g\nwater_ahead %.4g\n", s - s0, w - w0, w - s);
+  return 0;
+}
+
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_liquefaction", "tilted-layer|submerged|drag DIR [options]",
+      "validate_liquefaction", "tilted-layer|submerged|drag|consolidation|fronts DIR [options]",
       "Validation measures of a liquefied-soil run in DIR (2.dat, MOVE.MGF, STEP.DAT).",
       {{"--series", "", "FILE", "write the compared surfaces to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
@@ -398,14 +505,16 @@ int body(int argc, char** argv) {
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (tilted-layer, submerged, drag) and a run folder");
+    cli.problem("expected a case (tilted-layer, submerged, drag, consolidation, fronts) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
   if (what == "tilted-layer") return tilted_layer(dir, cli);
   if (what == "submerged") return submerged(dir, cli);
   if (what == "drag") return drag(dir, cli);
-  cli.problem("unknown case '" + what + "' (tilted-layer, submerged, drag)");
+  if (what == "consolidation") return consolidation(dir, cli);
+  if (what == "fronts") return fronts(dir, cli);
+  cli.problem("unknown case '" + what + "' (tilted-layer, submerged, drag, consolidation, fronts)");
   cli.finish();
   return 2;
 }

@@ -116,6 +116,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kSoilWater, true, REAL(permeability)},
       {"GAMMAREF", "shear_strain_reference", "-", "soil-water: reference shear strain of the modulus decay E0 / (1 + gamma / gamma_ref) (Hardin and Drnevich 1972), 0 = none",
        FieldKind::Real, kSoilWater, false, REAL(shear_strain_reference)},
+      {"EXCESS", "excess_pore_pressure", "-", "soil-water: 1 = the soil starts without effective stress, its buoyant weight carried by excess pore pressure (r_u = 1, liquefied), 0 = hydrostatic pore water",
+       FieldKind::Integer, kSoilWater, false, INTEGER(excess_pore_pressure)},
       {"COHESION", "cohesion", "Pa", "cohesion c", FieldKind::Real, kFriction, false,
        REAL(cohesion)},
       {"PHI", "friction_angle", "deg", "internal friction angle", FieldKind::Real, kFriction,
@@ -258,6 +260,9 @@ std::vector<std::string> check_parameters(const Parameters& p) {
          "a, b must not be negative and k must be positive");
     need(p.k0 >= 0, "K0", "must not be negative");
     need(p.shear_strain_reference >= 0, "GAMMAREF", "must not be negative (0: no decay)");
+    need(p.excess_pore_pressure == 0 || p.excess_pore_pressure == 1, "EXCESS", "must be 0 or 1");
+    need(p.excess_pore_pressure == 0 || p.k0 == 0, "K0",
+         "must be 0 with EXCESS 1 (the soil then starts without effective stress)");
   }
   if (p.mode == Mode::Bingham || p.mode == Mode::DruckerPrager) {
     need(p.cohesion >= 0, "COHESION", "must not be negative");

@@ -121,6 +121,9 @@ struct Parameters {
   // Hardin and Drnevich 1972): E = E0 / (1 + gamma / gamma_ref), gamma the accumulated shear
   // strain; 0: no decay.
   double shear_strain_reference = 0.0;
+  // 1: the soil starts without effective stress, its buoyant weight carried by the pore water
+  // (excess pore pressure ratio r_u = 1: a liquefied or freshly deposited layer); K0 unused.
+  long excess_pore_pressure = 0;
 
   std::vector<Track> tracks;
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]

@@ -103,6 +103,25 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
       dws[i] = std::max(0.0, best);
     }
   }
+  // EXCESS 1: the pore water carries the soil's buoyant weight, (1 - n)(rho_s - rho_w) g times
+  // the depth below the soil's surface (the water of the soil's columns, below its surface).
+  std::vector<double> excess(n, 0.0);
+  if (p.excess_pore_pressure) {
+    const double gb = (1 - por) * (p.soil_density - p.density) * gmag;
+    for (int i = 0; i < n; ++i) {
+      if (is_soil(i)) excess[i] = gb * ds[i];
+      if (!is_water(i)) continue;
+      // A water particle's depth below the soil surface: that of its nearest soil neighbour.
+      double best = -1.0, bestr = 1e300;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        if (!is_soil(j) || pairs.r[k] >= bestr) continue;
+        bestr = pairs.r[k];
+        best = ds[j] + dot(s.x[i] - s.x[j], g / std::max(gmag, 1e-300));
+      }
+      if (bestr <= 0.5 * p.spacing) excess[i] = gb * std::max(0.0, best);
+    }
+  }
   physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};
   if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed<D>(s, g);
   const double m_soil = (1 - por) * p.soil_density / n0;
@@ -111,7 +130,7 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
     if (is_soil(i)) {
       s.m[i] = m_soil;
       s.rho[i] = (1 - por) * p.soil_density;
-      s.p[i] = p.density * gmag * dws[i];
+      s.p[i] = p.density * gmag * dws[i] + excess[i];
       if (p.k0 > 0) {
         const double sv = -gmag * (1 - por) * (p.soil_density * ds[i] - p.density * std::min(dws[i], ds[i]));
         StressFields& st = s.stress;
@@ -131,7 +150,7 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
       // As the scheme reads it (physics/mixture_porosity.h), the soil at its porosity n.
       const double nloc = physics::mixture_porosity(support, por * support);
       s.m[i] = p.density * nloc / n0;
-      s.p[i] = p.density * gmag * dw[i];
+      s.p[i] = p.density * gmag * dw[i] + excess[i];
       s.rho[i] = nloc * physics::tait_density(eos, s.p[i]);
       rep.max_pressure = std::max(rep.max_pressure, s.p[i]);
     } else {
