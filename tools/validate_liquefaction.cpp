@@ -44,6 +44,15 @@ namespace {
 using sph::Vec2;
 constexpr double kPi = 3.14159265358979323846;
 
+// Exit status 3 when the main error exceeds a given bound (--max-error), 0 otherwise.
+int verdict(double error, double bound) {
+  if (bound > 0 && !(error <= bound)) {
+    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", error, bound);
+    return 3;
+  }
+  return 0;
+}
+
 struct TrackRun {
   int id = 0;
   std::string label;
@@ -255,11 +264,7 @@ int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
                 std::abs(up1_sph - 0.0398) / 0.0398);
   }
   const double err = rms_mean / scale;
-  if (bound > 0 && !(err <= bound)) {
-    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
-    return 3;
-  }
-  return 0;
+  return verdict(err, bound);
 }
 
 int submerged(const std::string& dir, sph::cli::Parser& cli) {
@@ -324,11 +329,7 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("soil_speed_max %.4g 0 %.4g\n", vmax_s, vmax_s / std::sqrt(g * (hw - bed)));
   std::printf("water_speed_max %.4g 0 %.4g\n", vmax_w, vmax_w / std::sqrt(g * (hw - bed)));
   const double err = std::max(es, ep);
-  if (bound > 0 && !(err <= bound)) {
-    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
-    return 3;
-  }
-  return 0;
+  return verdict(err, bound);
 }
 
 int drag(const std::string& dir, sph::cli::Parser& cli) {
@@ -389,11 +390,7 @@ int drag(const std::string& dir, sph::cli::Parser& cli) {
   // change reported here comes from the pressure terms at the block's edges, where the porosity
   // differs between neighbours and the -n grad p split of the mixture is not pairwise
   // antisymmetric (docs/validation-liquefaction.md).
-  if (bound > 0 && !(err_max <= bound)) {
-    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err_max, bound);
-    return 3;
-  }
-  return 0;
+  return verdict(err_max, bound);
 }
 
 int consolidation(const std::string& dir, sph::cli::Parser& cli) {
@@ -464,11 +461,7 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("settlement_error_max %.4f (of the final settlement, 0.05 <= T_v <= 1)\n", err_s);
   std::printf("isochrone_error_max %.4f (RMS over the layer, of gamma' H, 0.05 <= T_v <= 1)\n", err_u);
   const double err = std::max(err_s, err_u);
-  if (bound > 0 && !(err <= bound)) {
-    std::fprintf(stderr, "validate_liquefaction: error %g above the bound %g\n", err, bound);
-    return 3;
-  }
-  return 0;
+  return verdict(err, bound);
 }
 
 int fronts(const std::string& dir, sph::cli::Parser& cli) {
