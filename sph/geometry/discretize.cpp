@@ -226,12 +226,16 @@ Discretization discretize(const Scene& sc) {
     }
     if (material.empty())
       throw sph::InputError({sc.path, t.line, "track"}, "there is no material particle to track");
-    int best = 0;
+    int best = -1;
     double bd = 1e300;
     for (int k = 0; k < static_cast<int>(material.size()); ++k) {
+      if (t.material > 0 && material[k].pmat != t.material) continue;
       const double d = norm2(material[k].x - t.at);
       if (d < bd) { bd = d; best = k; }
     }
+    if (best < 0)
+      throw sph::InputError({sc.path, t.line, "track material"},
+                            "no particle of material " + std::to_string(t.material));
     p.tracks.push_back({best + 1, t.label});
   }
   return out;

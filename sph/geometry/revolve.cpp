@@ -111,6 +111,7 @@ Discretization3 revolve(const Scene& sc, const Discretization& sec) {
     int best = 0;
     double best_d = 1e300;
     for (int q = 0; q < s.size(); ++q) {
+      if (ts.material > 0 && s.pmat[q] != ts.material) continue;
       const double d = norm2(s.x[q] - at);
       if (d < best_d) {
         best_d = d;

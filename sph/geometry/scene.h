@@ -44,6 +44,7 @@ struct TrackSpec {
   bool by_id = false;
   int id = 0;
   Vec2 at;
+  int material = 0;   // by point: only particles of this material (0: any); where phases overlap
   int line = 0;
 };
 

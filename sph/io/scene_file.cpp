@@ -305,11 +305,17 @@ Scene parse(const RecordFile& file) {
         raster_releases.push_back({rel.id, rel.name, beside(file.path(), raster), r.line, thickness});
       }
     } else if (key == "track") {
-      // track LABEL x y  (the material particle nearest the point)  |  track LABEL id N
+      // track LABEL x y [material M]  (the material particle nearest the point, of material M
+      // where phases overlap)  |  track LABEL id N
       TrackSpec t;
       t.line = r.line;
-      if (r.tokens.size() != 4)
-        file.fail(r, "track", "expected 'track LABEL x y' or 'track LABEL id N'");
+      const bool with_material = r.tokens.size() == 6 && r.tokens[4] == "material";
+      if (r.tokens.size() != 4 && !with_material)
+        file.fail(r, "track", "expected 'track LABEL x y [material M]' or 'track LABEL id N'");
+      if (with_material) {
+        t.material = static_cast<int>(file.integer(r, 5, "track material"));
+        if (t.material < 1) file.fail(r, "track material", "material ids start at 1");
+      }
       t.label = r.tokens[1];
       if (r.tokens[2] == "id") {
         t.by_id = true;

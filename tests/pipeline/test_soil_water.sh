@@ -12,7 +12,11 @@
 #    (the issue's bound; measured 4.6 %) and the excess pore pressure isochrones within 6 % RMS
 #    of gamma' H (measured 5.1 % at T_v 0.065, below 5 % from T_v 0.1; the issue asks 5 %);
 #  - a stiff drag (k = 1e-7 m/s, lambda dt = 5e3) runs without NaN and holds the phases together;
-#  - a porosity out of range, a third material, and an overlap outside this mode are refused.
+#  - a restart continues exactly: 17 + 23 steps give the RESTART.DAT and STEP.DAT data lines of
+#    40 (the drag and the Verlet acceleration are carried in the state);
+#  - `track ... material M` picks the particle of that phase where the phases share positions;
+#  - a porosity out of range, a third material, a track of a material that is not there, and an
+#    overlap outside this mode are refused.
 set -eu
 B=$1; S=$2
 . "$S/bench/common.sh"
@@ -36,14 +40,27 @@ run_scene "$B" "$S/data/consolidation-terzaghi/scene.txt" "$W/terz" ||
 awk '$1 == "settlement_error_max" && $2 > 0.05 {print "consolidation: settlement more than 5 % off"; exit 1}
      $1 == "isochrone_error_max" && $2 > 0.06 {print "consolidation: isochrones more than 6 % off"; exit 1}' "$W/terz.txt"
 
+for t in soil-top:2 pore-water-bottom:1; do
+  id=$(awk -v l="${t%%:*}" '$2 == "TRACK" && $3 == l {print $1}' "$W/terz/2.dat")
+  awk -v id="$id" -v m="${t#*:}" 'NR > 1 && $1 == id && $6 != m {exit 1}' "$W/terz/1.dat" ||
+    fail "track ${t%%:*} is not of material ${t#*:}"
+done
+
 run_scene "$B" "$S/data/soil-water-drag/scene.txt" "$W/stiff" permeability=1e-7 steps=200 ||
   fail "stiff drag: $(tail -1 "$W/stiff/dlsph.log")"
 "$B/validate_liquefaction" drag "$W/stiff" > "$W/stiff.txt"
 if grep -hv '^#' "$W/stiff/MOVE.MGF" | grep -Eiq '(^| )[-+]?(nan|inf)'; then fail "stiff drag: NaN"; fi
 awk 'NF == 5 && $1 > 0 && ($2 > 1e-4 || $2 < -1e-4) {print "stiff drag: the phases part (" $2 " m/s)"; exit 1}' "$W/stiff.txt"
 
+restart_pair "$B" "$S/data/soil-water-rest/scene.txt" "$W/r" 17 23
+same_data "$W/r/one/RESTART.DAT" "$W/r/two/RESTART.DAT" || fail "the restarted run's RESTART.DAT differs"
+same_data "$W/r/one/STEP.DAT" "$W/r/two/STEP.DAT" || fail "the restarted run's STEP.DAT differs"
+echo "restart: 17 + 23 steps identical to 40"
+
 cp "$S/data/soil-water-rest/scene.txt" "$W/bad.txt"; set_key "$W/bad.txt" porosity 0.99
 expect_refusal "porosity 0.99" "field 'porosity'" "$W/bad.txt"
+cp "$S/data/consolidation-terzaghi/scene.txt" "$W/bad.txt"; echo "track x 0.1 0.1 material 3" >> "$W/bad.txt"
+expect_refusal "a track of a missing material" "no particle of material 3" "$W/bad.txt"
 sed 's/^material 2 soil/material 3 soil/' "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
 expect_refusal "a third material" "two materials" "$W/bad.txt"
 sed 's/^mode soil-water/mode bingham/; /^soil_density\|^porosity\|^permeability\|^young\|^poisson\|^k0\|^artificial_viscosity/d' \
