@@ -6,7 +6,7 @@ namespace sph::physics {
 
 template <class V>
 void apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vector<char>& soil,
-                     const std::vector<double>& m, const std::vector<double>& volume,
+                     const std::vector<double>& im, const std::vector<double>& volume,
                      double coefficient, double dt, std::vector<V>& v) {
   const int n = cross.size();
   for (int i = 0; i < n; ++i) {
@@ -14,11 +14,12 @@ void apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vector<ch
     for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
       const int j = cross.j[k];
       const double c = coefficient * volume[i] * volume[j] * cross.W[k];
-      const double mi = m[i], mj = m[j];
-      const double f = -std::expm1(-c * (1.0 / mi + 1.0 / mj) * dt);   // 1 - exp(-...)
-      const V J = (v[j] - v[i]) * (f * mi * mj / (mi + mj));
-      v[i] += J / mi;
-      v[j] -= J / mj;
+      const double isum = im[i] + im[j];
+      if (!(isum > 0)) continue;
+      const double f = -std::expm1(-c * isum * dt);   // 1 - exp(-...)
+      const V J = (v[j] - v[i]) * (f / isum);
+      v[i] += J * im[i];
+      v[j] -= J * im[j];
     }
   }
 }

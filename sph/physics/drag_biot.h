@@ -20,10 +20,11 @@
 namespace sph::physics {
 
 // Over the rows of the particles with soil[i] != 0 in `cross` (their water neighbours):
-// v changes for both particles of every pair. m: masses; volume: mixture volumes m / rho.
+// v changes for both particles of every pair. inverse_mass: 1 / m, 0 for a particle held
+// fixed (it gives impulses and takes none); volume: mixture volumes m / rho.
 template <class V>
 void apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vector<char>& soil,
-                     const std::vector<double>& m, const std::vector<double>& volume,
+                     const std::vector<double>& inverse_mass, const std::vector<double>& volume,
                      double coefficient, double dt, std::vector<V>& v);
 
 }  // namespace sph::physics

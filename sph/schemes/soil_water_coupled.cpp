@@ -350,9 +350,12 @@ template <int D>
 void SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
   const int n = s.size();
   volume_.resize(n);
-  for (int i = 0; i < n; ++i)
+  inverse_mass_.resize(n);
+  for (int i = 0; i < n; ++i) {
     volume_[i] = phase_[i] == kSoil ? s.m[i] / rho_s_[i] : s.m[i] / std::max(s.rho[i], 1e-300);
-  physics::apply_biot_drag(cross_, soil_mask_, s.m, volume_, drag_, dt, s.v);
+    inverse_mass_[i] = 1.0 / s.m[i];
+  }
+  physics::apply_biot_drag(cross_, soil_mask_, inverse_mass_, volume_, drag_, dt, s.v);
 }
 
 template <int D>

@@ -33,7 +33,7 @@ sph::neighbors::PairList all_pairs(int n, double w) {
 TEST(BiotDrag, TwoParticlesRelaxAsTheExactTwoBodySolution) {
   const auto pairs = all_pairs(1, 2.0);
   std::vector<char> soil{1, 0};
-  std::vector<double> m{3.0, 1.0}, vol{0.5, 0.25};
+  std::vector<double> m{1.0 / 3.0, 1.0}, vol{0.5, 0.25};   // inverse masses: m = 3 and 1
   std::vector<Vec2> v{{0.0, 0.0}, {1.0, -2.0}};
   const double C = 4.0, dt = 0.3;
   ph::apply_biot_drag(pairs, soil, m, vol, C, dt, v);
@@ -52,15 +52,15 @@ TEST(BiotDrag, KeepsMomentumToRoundOffAndStaysBoundedAtAnyStiffness) {
   for (int i = 0; i < n; ++i) soil[i] = 1;
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  std::vector<double> m(2 * n), vol(2 * n, 1e-4);
-  for (double& x : m) x = 0.05 + 0.1 * (u(rng) + 1.0);
+  std::vector<double> m(2 * n), im(2 * n), vol(2 * n, 1e-4);
+  for (int i = 0; i < 2 * n; ++i) m[i] = 0.05 + 0.1 * (u(rng) + 1.0), im[i] = 1.0 / m[i];
   for (double C : {1.0, 1e4, 1e9, 1e15}) {   // k from 1e-1 to 1e-13 m/s, roughly
     std::vector<Vec2> v(2 * n);
     for (auto& x : v) x = {u(rng), u(rng)};
     Vec2 p0;
     double vmax0 = 0.0;
     for (int i = 0; i < 2 * n; ++i) p0 += v[i] * m[i], vmax0 = std::max(vmax0, norm(v[i]));
-    ph::apply_biot_drag(pairs, soil, m, vol, C, 1e-3, v);
+    ph::apply_biot_drag(pairs, soil, im, vol, C, 1e-3, v);
     Vec2 p1;
     double vmax1 = 0.0;
     for (int i = 0; i < 2 * n; ++i) p1 += v[i] * m[i], vmax1 = std::max(vmax1, norm(v[i]));
@@ -68,4 +68,14 @@ TEST(BiotDrag, KeepsMomentumToRoundOffAndStaysBoundedAtAnyStiffness) {
     EXPECT_NEAR(p1.y, p0.y, 1e-14) << "C " << C;
     EXPECT_LE(vmax1, vmax0 * (1 + 1e-12)) << "C " << C;   // a relaxation never overshoots
   }
+}
+
+TEST(BiotDrag, AFixedSoilParticleTakesNoImpulse) {
+  const auto pairs = all_pairs(1, 2.0);
+  std::vector<char> soil{1, 0};
+  std::vector<double> im{0.0, 1.0}, vol{0.5, 0.25};
+  std::vector<Vec2> v{{0.0, 0.0}, {1.0, 0.0}};
+  ph::apply_biot_drag(pairs, soil, im, vol, 4.0, 0.3, v);
+  EXPECT_EQ(v[0].x, 0.0);
+  EXPECT_NEAR(v[1].x, std::exp(-4.0 * 0.5 * 0.25 * 2.0 * 0.3), 1e-15);
 }
