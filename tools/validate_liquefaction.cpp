@@ -59,7 +59,7 @@ struct TrackRun {
   Vec2 start;               // initial position [m]
   double ux = 0.0, uy = 0.0;  // last displacement [m]
   double vmax = 0.0;        // largest speed [m/s]
-  std::vector<double> t, sx;   // time, x displacement
+  bool seen = false;        // a row has been read
 };
 
 std::vector<TrackRun> read_tracks(const std::string& path) {
@@ -73,24 +73,21 @@ std::vector<TrackRun> read_tracks(const std::string& path) {
     std::string label;
     if (is >> word >> id && word == "track") {
       std::getline(is >> std::ws, label);
-      by_id[id] = {id, label, {}, 0, 0, 0, {}, {}};
+      by_id[id] = {id, label, {}, 0, 0, 0, false};
       order.push_back(id);
     }
   }
   const int cid = t.require("id"), cx = t.require("x"), cy = t.require("y"),
-            cux = t.require("ux"), cuy = t.require("uy"), cv = t.require("v"),
-            ctime = t.require("time");
+            cux = t.require("ux"), cuy = t.require("uy"), cv = t.require("v");
   for (const auto& b : t.blocks())
     for (const auto& r : b.rows) {
       auto it = by_id.find(static_cast<int>(r[cid]));
       if (it == by_id.end()) continue;
       TrackRun& k = it->second;
-      if (k.t.empty()) k.start = {r[cx] - r[cux], r[cy] - r[cuy]};
+      if (!k.seen) k.start = {r[cx] - r[cux], r[cy] - r[cuy]}, k.seen = true;
       k.ux = r[cux];
       k.uy = r[cuy];
       k.vmax = std::max(k.vmax, r[cv]);
-      k.t.push_back(r[ctime]);
-      k.sx.push_back(r[cux]);
     }
   std::vector<TrackRun> out;
   for (int id : order) out.push_back(by_id[id]);

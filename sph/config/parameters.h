@@ -80,9 +80,7 @@ struct Parameters {
   double tait_gamma = 7.0;          // gamma of eq. 6.2 (Monaghan 1994)
   double density_diffusion = 0.1;   // delta of Molteni and Colagrossi (2009); 0: off
   double artificial_viscosity = 0.0;  // alpha of Monaghan's viscosity (2.60-2.64); 0: off
-  bool weakly_compressible() const {
-    return (mode == Mode::Water && scheme == "weakly-compressible") || mode == Mode::SoilWater;
-  }
+  bool weakly_compressible() const { return mode == Mode::Water && scheme == "weakly-compressible"; }
 
   // Bingham (NNB = 2), eqs. 4.6-4.10
   double cohesion = 0.0;            // c [Pa]

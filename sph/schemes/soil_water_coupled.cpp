@@ -162,6 +162,7 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   wall_mask_.assign(n, 0);
   int walls = 0;
   double wall_mass = 0.0;
+  has_water_ = false;
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) {
       wall_mask_[i] = 1;
@@ -169,7 +170,7 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
       wall_mass = s.m[i];
       continue;
     }
-    if (s.pmat[i] == 1) phase_[i] = kWater, water_mask_[i] = 1;
+    if (s.pmat[i] == 1) phase_[i] = kWater, water_mask_[i] = 1, has_water_ = true;
     else if (s.pmat[i] == 2) phase_[i] = kSoil, soil_mask_[i] = 1;
     else
       throw InputError({"1.dat", 0, "pmat"},
@@ -239,10 +240,10 @@ void SoilWaterCoupledOf<D>::update_densities(Particles& s, double dt) {
     // density taking its share n of it; inside the soil its volumes m / rho_w are n times the
     // mixture's, so the term is n times weaker there.
     const physics::DensityDiffusionOf<D> dd{p_.density_diffusion, h_, eos_.c0, p_.density, g_};
-    std::vector<double> diff(n, 0.0);
-    physics::add_density_diffusion(dd, s, water_, rho_w_, diff);
+    diffusion_.assign(n, 0.0);
+    physics::add_density_diffusion(dd, s, water_, rho_w_, diffusion_);
     for (int i = 0; i < n; ++i)
-      if (phase_[i] == kWater) drho_[i] += nloc_[i] * diff[i];
+      if (phase_[i] == kWater) drho_[i] += nloc_[i] * diffusion_[i];
   }
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.rho[i] += dt * drho_[i];
@@ -285,13 +286,12 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
     if (phase_[i] == kWater) s.p[i] = physics::tait_pressure(eos_, rho_w_[i]);
   physics::wall_pressure(s, water_, eos_, g_, s.p, rho_w_);
   // The walls' effective stress from the soil next to them, carried along the buoyant weight.
-  bool any_water = false;
-  for (int i = 0; i < n && !any_water; ++i) any_water = phase_[i] == kWater;
-  const V g_soil = any_water ? g_ * (1.0 - p_.density / p_.soil_density) : g_;
+  const V g_soil = has_water_ ? g_ * (1.0 - p_.density / p_.soil_density) : g_;
   physics::extrapolate_wall_stress(s, soil_, rho_s_, g_soil, wall_mask_);
 
   acc_.assign(n, V{});
-  std::vector<double> pore(n, 0.0);
+  // Each row reads the pressure of water and wall neighbours only, so a soil particle's pore
+  // pressure can be written in place.
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWater) {
@@ -326,12 +326,10 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
         const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
         grad += pl.gradW[k] * (Vj * (s.p[j] - pbar));
       });
-      pore[i] = pbar;
+      s.p[i] = pbar;
       acc_[i] = grad * (-1.0 / p_.soil_density);
     }
   }
-  for (int i = 0; i < n; ++i)
-    if (phase_[i] == kSoil) s.p[i] = pore[i];
   physics::add_stress_divergence(soil_, m_s_, rho_s_, s.stress, soil_mask_, acc_);
   if (av_soil_.a > 0 || av_soil_.b > 0)
     physics::add_monaghan_viscosity(av_soil_, soil_, m_s_, rho_s_, v_seen_, c_, soil_mask_, acc_);

@@ -92,7 +92,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
-  std::vector<double> c_, drho_, volume_, inverse_mass_;
+  std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
+  bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;
   std::vector<V> gauge_force_;
