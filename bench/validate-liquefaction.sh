@@ -11,12 +11,14 @@ check_case "$V" shaking-table-hamada 0.05 "$B/validate_liquefaction" tilted-laye
   "$OUT/shaking-table-hamada" --hamada
 echo "== liquefied-block: kinetic energy history (book 6.2.2: flow significant for 3 s, at rest by 6 s)"
 check_case "$V" liquefied-block - "$B/validate_soil" rest "$OUT/liquefied-block"
-for s in soil-water-rest soil-water-drag consolidation-terzaghi liquefied-block-coupled; do ensure_run "$B" "$OUT" $s; done
+for s in soil-water-rest soil-water-drag consolidation-terzaghi darcy-seepage liquefied-block-coupled; do ensure_run "$B" "$OUT" $s; done
 echo "== soil-water-rest: effective stress against the buoyant weight, water pressure against hydrostatic"
 check_case "$V" soil-water-rest 0.02 "$B/validate_liquefaction" submerged "$OUT/soil-water-rest"
 echo "== soil-water-drag: relative velocity against exp(-lambda t) (eqs. 6.6-6.7)"
 check_case "$V" soil-water-drag 0.02 "$B/validate_liquefaction" drag "$OUT/soil-water-drag"
 echo "== consolidation-terzaghi: settlement and isochrones against Terzaghi's series (0.05 <= T_v <= 1)"
-check_case "$V" consolidation-terzaghi 0.06 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi"
+check_case "$V" consolidation-terzaghi 0.05 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi"
+echo "== darcy-seepage: the Darcy flux n (v_w - v_s) against k i, the soil's shear against the seepage force (reported)"
+check_case "$V" darcy-seepage 0.02 "$B/validate_liquefaction" darcy "$OUT/darcy-seepage"
 echo "== liquefied-block-coupled: soil and water fronts (book 6.2.3: the water runs ahead)"
 check_case "$V" liquefied-block-coupled - "$B/validate_liquefaction" fronts "$OUT/liquefied-block-coupled"

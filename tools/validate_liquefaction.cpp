@@ -16,6 +16,12 @@
 //       stress (EXCESS 1), drained at its top: the settlement of its surface and the excess
 //       pore pressure isochrones against Terzaghi's series (analysis/terzaghi.h), with
 //       c_v = k / (gamma_w (1 / E_oed + n / K_w)), K_w = rho_w c0^2 (C0 must be given);
+//   validate_liquefaction darcy DIR   a saturated soil layer on a fixed floor, periodic along x,
+//       with a head gradient i (2.dat HEADGRAD, PERX0, PERX1): the Darcy flux
+//       q = n (dx_w - dx_s) / dt, from the mean displacements of the two phases over the second
+//       half of the run (--from T to change), against k i, judged; and the soil's mean
+//       displacement over depth against the seepage force's shear u(y) = gamma_w i (H y - y^2/2)
+//       / G, reported;
 //   validate_liquefaction fronts DIR   a soil-water flow (NNB 3): the fronts of the soil and of
 //       the water (the farthest particle along +x, less the start) over time, and how far the
 //       water runs ahead (book 6.2.3: the water runs ahead and seeps out in front);
@@ -461,6 +467,138 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   return verdict(err, bound);
 }
 
+int darcy(const std::string& dir, sph::cli::Parser& cli) {
+  const double bound = cli.get_double("--max-error", -1);
+  double from = cli.get_double("--from", -1);
+  cli.finish();
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  const double length = par.periodic_x1 - par.periodic_x0;
+  if (par.mode != sph::Mode::SoilWater || par.dimension != 2 || !(length > 0) ||
+      par.head_gradient == 0)
+    throw sph::InputError({dir + "/2.dat", 0, "HEADGRAD"},
+                          "darcy compares a 2D soil-water run, periodic along x (PERX0, PERX1), "
+                          "with a head gradient (HEADGRAD)");
+  const double n = par.porosity, i = par.head_gradient, dx = par.spacing;
+  const double gk = std::hypot(par.gx, par.gy) > 0 ? std::hypot(par.gx, par.gy) : 9.81;
+  const double q_exact = par.permeability * i;
+  const double G = par.young / (2 * (1 + par.poisson));
+  const double f = par.density * gk * i;   // the seepage force per unit volume
+  const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
+            cy = move.require("y");
+  const auto& frames = move.blocks();
+  if (frames.size() < 3) throw sph::InputError({move.path(), 0, "frame"}, "needs at least three frames");
+  const double t_end = frames.back().time;
+  if (from < 0) from = 0.5 * t_end;
+  // Unwrapped x of every particle, frame after frame (a frame's step is far below L / 2).
+  std::map<int, double> last_x, unwrapped, x_start;
+  std::map<int, int> phase;
+  double bed = 1e300, top = -1e300;
+  for (const auto& r : frames.front().rows) {
+    const int id = static_cast<int>(r[cid]);
+    if (r[cpm] != 1 && r[cpm] != 2) continue;
+    phase[id] = static_cast<int>(r[cpm]);
+    last_x[id] = unwrapped[id] = x_start[id] = r[cx];
+    if (r[cpm] == 2) bed = std::min(bed, r[cy] - 0.5 * dx), top = std::max(top, r[cy] + 0.5 * dx);
+  }
+  const double H = top - bed;
+  const int rows = std::max(1, static_cast<int>(std::lround(H / dx)));
+  std::map<int, double> y0;
+  for (const auto& r : frames.front().rows) y0[static_cast<int>(r[cid])] = r[cy];
+  // The soil's displacement per row, averaged over the window (trapezoids in time).
+  std::vector<double> u_row(rows, 0.0), w_row(rows, 0.0);
+  double t_prev = frames.front().time;
+  std::vector<double> row_prev(rows, 0.0);
+  std::vector<double> flux_from_w, flux_from_s, flux_to_w, flux_to_s;
+  double xw_from = 0, xs_from = 0, xwi_from = 0, xsi_from = 0, t_from = -1;
+  // The interior: farther than a kernel support from the floor and from the surface.
+  const double edge = 2.4 * par.smoothing_length;
+  double window = 0.0;
+  for (std::size_t k = 1; k < frames.size(); ++k) {
+    const auto& b = frames[k];
+    double sw = 0, ss = 0, swi = 0, ssi = 0;
+    int nw = 0, ns = 0, nwi = 0, nsi = 0;
+    std::vector<double> row_sum(rows, 0.0), roww_sum(rows, 0.0);
+    std::vector<int> row_n(rows, 0), roww_n(rows, 0);
+    for (const auto& r : b.rows) {
+      const int id = static_cast<int>(r[cid]);
+      auto it = phase.find(id);
+      if (it == phase.end()) continue;
+      double d = r[cx] - last_x[id];
+      if (d > 0.5 * length) d -= length;
+      if (d < -0.5 * length) d += length;
+      unwrapped[id] += d;
+      last_x[id] = r[cx];
+      const double u = unwrapped[id] - x_start[id];
+      const bool inner = y0[id] > bed + edge && y0[id] < top - edge;
+      const int row = std::clamp(static_cast<int>((y0[id] - bed) / dx), 0, rows - 1);
+      if (it->second == 1) {
+        sw += u, ++nw;
+        if (inner) swi += u, ++nwi;
+        roww_sum[row] += u;
+        ++roww_n[row];
+      } else {
+        if (inner) ssi += u, ++nsi;
+        ss += u, ++ns;
+        row_sum[row] += u;
+        ++row_n[row];
+      }
+    }
+    if (!nw || !ns) throw sph::InputError({move.path(), 0, "pmat"}, "needs water (1) and soil (2) particles");
+    std::vector<double> row_mean(rows, 0.0), roww_mean(rows, 0.0);
+    for (int j = 0; j < rows; ++j) row_mean[j] = row_n[j] ? row_sum[j] / row_n[j] : 0.0;
+    for (int j = 0; j < rows; ++j) roww_mean[j] = roww_n[j] ? roww_sum[j] / roww_n[j] : 0.0;
+    if (b.time >= from - 1e-12) {
+      if (t_from < 0) {
+        flux_from_w = roww_mean;
+        flux_from_s = row_mean;
+        t_from = b.time, xw_from = sw / nw, xs_from = ss / ns;
+        xwi_from = swi / std::max(1, nwi), xsi_from = ssi / std::max(1, nsi);
+      } else {
+        const double dt = b.time - t_prev;
+        for (int j = 0; j < rows; ++j) u_row[j] += 0.5 * dt * (row_mean[j] + row_prev[j]);
+        window += dt;
+      }
+    }
+    row_prev = row_mean;
+    flux_to_w = roww_mean;
+    flux_to_s = row_mean;
+    t_prev = b.time;
+    if (k + 1 == frames.size()) {
+      if (!(t_from >= 0) || !(b.time > t_from))
+        throw sph::InputError({move.path(), 0, "time"}, "the window from --from holds no two frames");
+      const double q = n * ((sw / nw - xw_from) - (ss / ns - xs_from)) / (b.time - t_from);
+      const double err = std::abs(q - q_exact) / q_exact;
+      const double qi = n * ((swi / std::max(1, nwi) - xwi_from) - (ssi / std::max(1, nsi) - xsi_from)) /
+                        (b.time - t_from);
+      std::printf("# darcy %s: k %.4g m/s, i %.4g, n %.3g: Darcy flux k i = %.5g m/s, seepage speed "
+                  "k i / n = %.5g m/s; window %.4g .. %.4g s\n",
+                  dir.c_str(), par.permeability, i, n, q_exact, q_exact / n, t_from, b.time);
+      std::printf("# soil %.4g m deep, G %.5g Pa, seepage force gamma_w i = %.5g N/m3: u(H) = %.5g m\n",
+                  H, G, f, f * H * H / (2 * G));
+      std::printf("# columns: height[m] u_sph[m] u_exact[m] q_sph[m/s]\n");
+      const double u_top = f * H * H / (2 * G);
+      double e2 = 0;
+      for (int j = 0; j < rows; ++j) {
+        const double y = (j + 0.5) * dx;
+        const double exact = f * (H * y - 0.5 * y * y) / G;
+        const double u = u_row[j] / window;
+        e2 += (u - exact) * (u - exact);
+        const double qr = n * ((flux_to_w[j] - flux_from_w[j]) - (flux_to_s[j] - flux_from_s[j])) /
+                          (b.time - t_from);
+        std::printf("%.4g %.5g %.5g %.5g\n", y, u, exact, qr);
+      }
+      std::printf("# columns: measure value reference relative_error\n");
+      std::printf("darcy_flux %.6g %.6g %.5f\n", q, q_exact, err);
+      std::printf("darcy_flux_interior %.6g %.6g %.5f\n", qi, q_exact, std::abs(qi - q_exact) / q_exact);
+      std::printf("soil_shear_rms %.5g %.5g %.5f\n", std::sqrt(e2 / rows), u_top,
+                  std::sqrt(e2 / rows) / u_top);
+      return verdict(err, bound);
+    }
+  }
+  return 2;
+}
+
 int fronts(const std::string& dir, sph::cli::Parser& cli) {
   cli.finish();
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
@@ -487,15 +625,16 @@ int fronts(const std::string& dir, sph::cli::Parser& cli) {
 
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_liquefaction", "tilted-layer|submerged|drag|consolidation|fronts DIR [options]",
+      "validate_liquefaction", "tilted-layer|submerged|drag|consolidation|darcy|fronts DIR [options]",
       "Validation measures of a liquefied-soil run in DIR (2.dat, MOVE.MGF, STEP.DAT).",
       {{"--series", "", "FILE", "write the compared surfaces to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
-       {"--hamada", "", "", "tilted-layer: also the book's 6.3 comparison (Tables 6.4, 6.5)"}},
+       {"--hamada", "", "", "tilted-layer: also the book's 6.3 comparison (Tables 6.4, 6.5)"},
+       {"--from", "", "T", "darcy: the window starts at T s (default: half the run)"}},
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (tilted-layer, submerged, drag, consolidation, fronts) and a run folder");
+    cli.problem("expected a case (tilted-layer, submerged, drag, consolidation, darcy, fronts) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
@@ -503,8 +642,9 @@ int body(int argc, char** argv) {
   if (what == "submerged") return submerged(dir, cli);
   if (what == "drag") return drag(dir, cli);
   if (what == "consolidation") return consolidation(dir, cli);
+  if (what == "darcy") return darcy(dir, cli);
   if (what == "fronts") return fronts(dir, cli);
-  cli.problem("unknown case '" + what + "' (tilted-layer, submerged, drag, consolidation, fronts)");
+  cli.problem("unknown case '" + what + "' (tilted-layer, submerged, drag, consolidation, darcy, fronts)");
   cli.finish();
   return 2;
 }

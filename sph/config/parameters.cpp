@@ -118,6 +118,12 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kSoilWater, false, REAL(shear_strain_reference)},
       {"EXCESS", "excess_pore_pressure", "-", "soil-water: 1 = the soil starts without effective stress, its buoyant weight carried by excess pore pressure (r_u = 1, liquefied), 0 = hydrostatic pore water",
        FieldKind::Integer, kSoilWater, false, INTEGER(excess_pore_pressure)},
+      {"HEADGRAD", "head_gradient", "-", "soil-water: mean hydraulic gradient i along +x (head difference over length), imposed as the pore-pressure gradient -rho_w g i on both phases (a permeameter), 0 = none",
+       FieldKind::Real, kSoilWater, false, REAL(head_gradient)},
+      {"PERX0", "periodic_x0", "m", "soil-water: the domain is periodic along x from here (with PERX1; both 0 = not periodic)",
+       FieldKind::Real, kSoilWater, false, REAL(periodic_x0)},
+      {"PERX1", "periodic_x1", "m", "soil-water: the end of the periodic range along x (a whole number of spacings from PERX0)",
+       FieldKind::Real, kSoilWater, false, REAL(periodic_x1)},
       {"COHESION", "cohesion", "Pa", "cohesion c", FieldKind::Real, kFriction, false,
        REAL(cohesion)},
       {"PHI", "friction_angle", "deg", "internal friction angle", FieldKind::Real, kFriction,
@@ -261,6 +267,16 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.k0 >= 0, "K0", "must not be negative");
     need(p.shear_strain_reference >= 0, "GAMMAREF", "must not be negative (0: no decay)");
     need(p.excess_pore_pressure == 0 || p.excess_pore_pressure == 1, "EXCESS", "must be 0 or 1");
+    need(std::isfinite(p.head_gradient) && std::fabs(p.head_gradient) <= 10, "HEADGRAD",
+         "must lie in [-10, 10] (a hydraulic gradient)");
+    if (p.periodic_x0 != 0 || p.periodic_x1 != 0) {
+      const double cells = (p.periodic_x1 - p.periodic_x0) / p.spacing;
+      need(p.periodic_x1 > p.periodic_x0, "PERX1", "must exceed PERX0");
+      need(std::fabs(cells - std::round(cells)) < 1e-6 * std::max(1.0, cells), "PERX1",
+           "the periodic length PERX1 - PERX0 must be a whole number of spacings DX (the lattice "
+           "closes on itself)");
+      need(cells >= 8, "PERX1", "the periodic length must be at least 8 spacings");
+    }
     need(p.excess_pore_pressure == 0 || p.k0 == 0, "K0",
          "must be 0 with EXCESS 1 (the soil then starts without effective stress)");
   }

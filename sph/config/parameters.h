@@ -122,6 +122,12 @@ struct Parameters {
   // 1: the soil starts without effective stress, its buoyant weight carried by the pore water
   // (excess pore pressure ratio r_u = 1: a liquefied or freshly deposited layer); K0 unused.
   long excess_pore_pressure = 0;
+  // A mean hydraulic gradient i along +x (a head difference i L over a length L), imposed on
+  // the pore pressure as the uniform gradient -rho_w g i: the water is driven by g i per unit
+  // mass and the soil by (rho_w / rho_s) g i, the seepage force of a permeameter; 0: none.
+  double head_gradient = 0.0;
+  // The domain periodic along x over [periodic_x0, periodic_x1) (both 0: not periodic).
+  double periodic_x0 = 0.0, periodic_x1 = 0.0;
 
   std::vector<Track> tracks;
   std::vector<std::string> gauges;  // gauge k (1-based in 1.dat) is gauges[k-1]

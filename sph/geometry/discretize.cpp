@@ -187,9 +187,12 @@ Discretization discretize(const Scene& sc) {
       by0 = std::min(by0, b.x.y); by1 = std::max(by1, b.x.y);
     }
     // A fluid must be held by walls; a solid holds together and may reach past them (a
-    // clamped plate), so the check is for the hydrodynamic modes.
+    // clamped plate), so the check is for the hydrodynamic modes. A periodic x needs no walls
+    // at its ends.
+    const bool periodic = sc.params.periodic_x1 > sc.params.periodic_x0;
     for (const Item& m : material)
-      if (mode_has_pressure(sc.params.mode) && (m.x.x < bx0 || m.x.x > bx1 || m.x.y < by0))
+      if (mode_has_pressure(sc.params.mode) &&
+          ((!periodic && (m.x.x < bx0 || m.x.x > bx1)) || m.x.y < by0))
         throw sph::InputError({sc.path, m.source_line, "material"},
                          "particle at " + point_text(m.x) + " lies outside every boundary");
   }

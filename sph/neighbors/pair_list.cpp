@@ -16,7 +16,7 @@ namespace {
 // from the previous build), then cut to the pairs found.
 template <class V, class K>
 void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                  double s2, PairListOf<V>& out) {
+                  double s2, const PeriodicX& per, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   const std::size_t cap = static_cast<std::size_t>(cand.offset[n]);
   out.j.resize(cap);
@@ -35,7 +35,7 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
     const V xi = x[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      const V d = xi - x[j];
+      const V d = per.separation(xi, x[j]);
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
       const double r = std::sqrt(d2);
@@ -60,14 +60,14 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
 // Two parallel passes: count the pairs of each row, then fill the rows in place.
 template <class V, class K>
 void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                    double s2, PairListOf<V>& out) {
+                    double s2, const PeriodicX& per, PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   out.offset[0] = 0;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int c = 0;
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k)
-      if (norm2(x[i] - x[cand.index[k]]) < s2) ++c;
+      if (norm2(per.separation(x[i], x[cand.index[k]])) < s2) ++c;
     out.offset[i + 1] = c;
   }
   for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
@@ -82,7 +82,7 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
     int p = out.offset[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      const V d = x[i] - x[j];
+      const V d = per.separation(x[i], x[j]);
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
       const double r = std::sqrt(d2);
@@ -99,25 +99,26 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
 }
 
 template <class V, class K>
-void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, PairListOf<V>& out) {
+void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, const PeriodicX& per,
+           PairListOf<V>& out) {
   const int n = static_cast<int>(x.size());
   const double support = kernel.support();
   const double s2 = support * support;
   out.offset.resize(n + 1);
-  if (run_serial(n)) build_serial(x, cand, kernel, s2, out);
-  else build_parallel(x, cand, kernel, s2, out);
+  if (run_serial(n)) build_serial(x, cand, kernel, s2, per, out);
+  else build_parallel(x, cand, kernel, s2, per, out);
   out.W0 = kernel.W(0.0);
 }
 }  // namespace
 
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
-                 const kernels::Kernel2& kernel, PairList& out) {
-  std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
+                 const kernels::Kernel2& kernel, PairList& out, const PeriodicX& period) {
+  std::visit([&](const auto& k) { build(x, candidates, k, period, out); }, kernel);
 }
 
 void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
-                 const kernels::Kernel3& kernel, PairList3& out) {
-  std::visit([&](const auto& k) { build(x, candidates, k, out); }, kernel);
+                 const kernels::Kernel3& kernel, PairList3& out, const PeriodicX& period) {
+  std::visit([&](const auto& k) { build(x, candidates, k, period, out); }, kernel);
 }
 
 }  // namespace sph::neighbors

@@ -7,6 +7,7 @@
 #include "sph/core/vec.h"
 #include "sph/kernels/kernels.h"
 #include "sph/neighbors/cell_search.h"
+#include "sph/neighbors/periodic.h"
 
 namespace sph::neighbors {
 
@@ -26,10 +27,11 @@ struct PairListOf {
 using PairList = PairListOf<Vec2>;
 using PairList3 = PairListOf<Vec3>;
 
-// Keeps the candidates closer than the kernel support and evaluates the kernel on them.
+// Keeps the candidates closer than the kernel support and evaluates the kernel on them; in a
+// periodic domain rij is the separation of the nearest image.
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
-                 const kernels::Kernel2& kernel, PairList& out);
+                 const kernels::Kernel2& kernel, PairList& out, const PeriodicX& period = {});
 void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
-                 const kernels::Kernel3& kernel, PairList3& out);
+                 const kernels::Kernel3& kernel, PairList3& out, const PeriodicX& period = {});
 
 }  // namespace sph::neighbors

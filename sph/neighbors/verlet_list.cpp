@@ -14,11 +14,11 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
     double worst = 0.0;
     const int n = static_cast<int>(x.size());
 #pragma omp parallel for reduction(max : worst) schedule(static) if (n >= kParallelMinParticles)
-    for (int i = 0; i < n; ++i) worst = std::max(worst, norm2(x[i] - x_at_build_[i]));
+    for (int i = 0; i < n; ++i) worst = std::max(worst, norm2(period_.separation(x[i], x_at_build_[i])));
     rebuild = worst > limit2;
   }
   if (!rebuild) return false;
-  cell_search(x, radius_ + skin_, rows_);
+  periodic_cell_search(x, radius_ + skin_, period_, rows_);
   if (skip && !skip->empty()) {
     // In place: each row keeps its candidates that are not both flagged, in their order.
     const char* f = skip->data();

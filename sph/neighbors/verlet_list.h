@@ -6,6 +6,7 @@
 
 #include "sph/core/vec.h"
 #include "sph/neighbors/cell_search.h"
+#include "sph/neighbors/periodic.h"
 
 namespace sph::neighbors {
 
@@ -18,6 +19,9 @@ class VerletListOf {
   // between two flagged particles (walls, in a scheme that never reads wall-wall pairs).
   bool update(const std::vector<V>& x, const std::vector<char>* skip = nullptr);
   void invalidate() { built_ = false; }
+  // A domain periodic along x: candidates at the nearest image, displacements across the ends.
+  void set_periodic(const PeriodicX& period) { period_ = period; built_ = false; }
+  const PeriodicX& periodic() const { return period_; }
   const NeighborRows& candidates() const { return rows_; }
   double radius() const { return radius_; }
   double skin() const { return skin_; }
@@ -28,6 +32,7 @@ class VerletListOf {
   double skin_;
   bool built_ = false;
   long builds_ = 0;
+  PeriodicX period_;
   std::vector<V> x_at_build_;
   NeighborRows rows_;
 };

@@ -26,9 +26,14 @@ namespace sph::physics {
 // Sets the stress (and, for Cam-Clay, pc and the void ratio: the neighbours' averages) of every
 // boundary particle i with extrapolate[i] != 0; rho is the density the terms see. 2D and 3D
 // (3D: the shear components xz and yz are averaged like xy).
+// `shear_force` (per unit mass, default none): a body force along the walls, such as the
+// seepage force of a permeameter, which a layer at rest carries as shear: the traction
+// sigma . n_w changes by -rho b_t (r . n_w) from the material to the wall (b_t the force's part
+// along the wall, n_w the wall normal), so each neighbour's stress is carried to the wall with
+// -rho (b_t n_w^T + n_w b_t^T)(r . n_w) besides its head.
 template <int D>
 void extrapolate_wall_stress(ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
                              const std::vector<double>& rho, Vec<D> g,
-                             const std::vector<char>& extrapolate);
+                             const std::vector<char>& extrapolate, Vec<D> shear_force = {});
 
 }  // namespace sph::physics

@@ -69,6 +69,14 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
   // 9.81 m/s2 in a scene without it.
   const double gk = norm(p.gravity<D>()) > 0 ? norm(p.gravity<D>()) : 9.81;
   drag_ = p.porosity * p.porosity * p.density * gk / p.permeability;
+  // The head gradient i as the pore-pressure gradient grad p = -rho_w g i e_x: -n grad p on
+  // the water and -(1 - n) grad p on the soil, per unit volume of the mixture.
+  head_water_[0] = gk * p.head_gradient;
+  head_soil_[0] = gk * p.head_gradient * p.density / p.soil_density;
+  if (p.periodic_x1 > p.periodic_x0) {
+    period_ = {p.periodic_x0, p.periodic_x1 - p.periodic_x0};
+    verlet_.set_periodic(period_);
+  }
   gamma_ref_ = p.shear_strain_reference;
   rho_soil_wall_ = (1 - p.porosity) * p.soil_density;
   c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / rho_soil_wall_);
@@ -94,8 +102,14 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s: implicit pair by pair, half a step before and after",
+          term_number(p_.permeability) + " m/s: backward Euler after each half kick (conjugate gradients), equal and opposite impulses",
       "velocity Verlet (2.121-2.124)"};
+  if (p_.head_gradient != 0)
+    t.push_back("head gradient i " + term_number(p_.head_gradient) +
+                " along x: the pore-pressure gradient -rho_w g i on both phases");
+  if (period_.on())
+    t.push_back("periodic along x over [" + term_number(period_.x0) + ", " +
+                term_number(period_.x0 + period_.length) + ") m (nearest images)");
   if (body_.varies()) t.push_back(body_.describe());
   return t;
 }
@@ -103,7 +117,7 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
 template <int D>
 void SoilWaterCoupledOf<D>::build_pairs(const Particles& s) {
   verlet_.update(s.x, &wall_mask_);
-  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, all_);
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, all_, period_);
   const std::vector<char>& ph = phase_;
   filter_pairs(all_, [&](int i, int j) {
     return (ph[i] == kWater && ph[j] != kSoil) || (ph[i] == kWall && ph[j] == kWater);
@@ -164,6 +178,12 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   double wall_mass = 0.0;
   has_water_ = false;
   for (int i = 0; i < n; ++i) {
+    if (period_.on() && (s.x[i].x < period_.x0 || s.x[i].x >= period_.x0 + period_.length)) {
+      std::ostringstream os;
+      os << "particle " << s.id[i] << " at x = " << s.x[i].x << " m lies outside the periodic range ["
+         << period_.x0 << ", " << period_.x0 + period_.length << ") (PERX0, PERX1)";
+      throw InputError({"1.dat", 0, "x"}, os.str());
+    }
     if (s.is_boundary(i)) {
       wall_mask_[i] = 1;
       ++walls;
@@ -287,7 +307,10 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
   physics::wall_pressure(s, water_, eos_, g_, s.p, rho_w_);
   // The walls' effective stress from the soil next to them, carried along the buoyant weight.
   const V g_soil = has_water_ ? g_ * (1.0 - p_.density / p_.soil_density) : g_;
-  physics::extrapolate_wall_stress(s, soil_, rho_s_, g_soil, wall_mask_);
+  // The head gradient's seepage force on the skeleton, gamma_w i per unit volume, per unit
+  // of its partial density: carried by the walls as shear.
+  const V seepage = head_water_ * (p_.density / rho_soil_wall_);
+  physics::extrapolate_wall_stress(s, soil_, rho_s_, g_soil, wall_mask_, seepage);
 
   acc_.assign(n, V{});
   // Each row reads the pressure of water and wall neighbours only, so a soil particle's pore
@@ -303,7 +326,7 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
         const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
         a -= water_.gradW[k] * (Vj * (s.p[i] + s.p[j]));
       }
-      acc_[i] = a / rho_w_[i];
+      acc_[i] = a / rho_w_[i] + head_water_;
     } else if (phase_[i] == kSoil) {
       // Pore pressure at the soil particle (Shepard average of the water and the walls around
       // it) and its gradient, in the difference form that a uniform pressure leaves at zero.
@@ -327,7 +350,7 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
         grad += pl.gradW[k] * (Vj * (s.p[j] - pbar));
       });
       s.p[i] = pbar;
-      acc_[i] = grad * (-1.0 / p_.soil_density);
+      acc_[i] = grad * (-1.0 / p_.soil_density) + head_soil_;
     }
   }
   physics::add_stress_divergence(soil_, m_s_, rho_s_, s.stress, soil_mask_, acc_);
@@ -345,7 +368,7 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
 }
 
 template <int D>
-void SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
+physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
   const int n = s.size();
   volume_.resize(n);
   inverse_mass_.resize(n);
@@ -353,23 +376,55 @@ void SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
     volume_[i] = phase_[i] == kSoil ? s.m[i] / rho_s_[i] : s.m[i] / std::max(s.rho[i], 1e-300);
     inverse_mass_[i] = 1.0 / s.m[i];
   }
-  physics::apply_biot_drag(cross_, soil_mask_, inverse_mass_, volume_, drag_, dt, s.v);
+  // Where the kernel is cut (a floor, the free surface of a saturated layer) both phases'
+  // sums fall short together, and the drag would be weak there by the same share: each
+  // particle's pairs are divided by N_i = min(1, max(S_other, S_own)), S_other the other
+  // phase's kernel sum at i and S_own its own phase's (walls left out of both). N_i is 1
+  // inside the mixture; at a soil face in free water the water outside keeps its taper
+  // (S_own = 1) and the saturated soil at the face needs none (S_other = 1). The pair takes
+  // the geometric mean, so its impulses stay equal and opposite.
+  scaled_volume_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    scaled_volume_[i] = volume_[i];
+    if (phase_[i] == kWall) continue;
+    double other = 0.0, own = volume_[i] * all_.W0;
+    for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k)
+      other += volume_[cross_.j[k]] * cross_.W[k];
+    const neighbors::PairListOf<V>& pl = phase_[i] == kWater ? water_ : soil_;
+    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k)
+      if (phase_[pl.j[k]] != kWall) own += volume_[pl.j[k]] * pl.W[k];
+    const double N = std::clamp(std::max(other, own), 0.5, 1.0);
+    scaled_volume_[i] = volume_[i] / std::sqrt(N);
+  }
+  return physics::apply_biot_drag(cross_, soil_mask_, inverse_mass_, scaled_volume_, drag_, dt,
+                                  s.v, drag_work_);
+}
+
+template <int D>
+physics::DragSolve SoilWaterCoupledOf<D>::drag_step(Particles& s, double dt, long step, double time) {
+  try {
+    return apply_drag(s, dt);
+  } catch (const std::runtime_error& e) {
+    throw NumericalError(step, time + dt, -1, e.what());
+  }
 }
 
 template <int D>
 void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double time,
-                                    StepReport& /*report*/) {
+                                    StepReport& report) {
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("soil-water scheme: prepare first");
   g_ = body_.at(time + dt);
-  apply_drag(s, 0.5 * dt);
+  for (int i = 0; i < n; ++i)
+    if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
+  const physics::DragSolve first = drag_step(s, 0.5 * dt, step, time);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kWall) {
-      s.v[i] += acc_[i] * (0.5 * dt);
       s.x[i] += s.v[i] * dt;
     } else {
       s.x[i] += v_prescribed_[i] * dt;
     }
+    if (period_.on()) s.x[i].x = period_.wrap(s.x[i].x);
   }
   build_pairs(s);
   phase_views(s);
@@ -380,7 +435,10 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   accelerations(s);
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
-  apply_drag(s, 0.5 * dt);
+  const physics::DragSolve second = drag_step(s, 0.5 * dt, step, time);
+  report.implicit_iterations = first.iterations + second.iterations;
+  report.solver_iterations = report.implicit_iterations;
+  report.solver_residual = std::max(first.residual, second.residual);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWall) continue;
     if (!(std::isfinite(s.rho[i]) && finite(s.v[i]) && finite(acc_[i])))

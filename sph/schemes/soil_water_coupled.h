@@ -19,12 +19,11 @@
 // (1 outside the soil, the soil's n inside). The soil is the elastic law of eqs. 6.3-6.5
 // (plane strain in 2D, full tensors in 3D) on its partial density (1 - n) rho_s.
 //
-// Step: velocity Verlet for both phases (as the solid scheme), with the drag applied before
-// and after it over half a step each (Strang splitting). The drag is implicit pair by pair:
-// each soil-water pair's relative velocity relaxes by exp(-c_ij (1/m_i + 1/m_j) dt/2), with
-// c_ij = R-coefficient V_i V_j W_ij, and the pair's two particles receive equal and opposite
-// impulses. Momentum is kept to round-off, and no permeability bounds the step: at k -> 0 the
-// phases move together, as they should.
+// Step: velocity Verlet for both phases (as the solid scheme), each half kick followed by the
+// drag over that half step, by backward Euler (physics/drag_biot.h): the kick's forces and
+// the drag balance exactly at a steady seepage, so the Darcy flux is right at any step. Each
+// soil-water pair passes equal and opposite impulses: momentum is kept to round-off, and no
+// permeability bounds the step: at k -> 0 the phases move together, as they should.
 #include <string>
 #include <vector>
 
@@ -34,6 +33,7 @@
 #include "sph/neighbors/verlet_list.h"
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/body_force.h"
+#include "sph/physics/drag_biot.h"
 #include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/linear_elastic.h"
@@ -70,7 +70,9 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   void update_densities(Particles& s, double dt);
   void update_soil_stress(Particles& s, double dt);
   void accelerations(Particles& s);
-  void apply_drag(Particles& s, double dt);
+  // The implicit drag over dt; returns the solver's iterations (report).
+  physics::DragSolve apply_drag(Particles& s, double dt);
+  physics::DragSolve drag_step(Particles& s, double dt, long step, double time);
 
   Parameters p_;
   kernels::Kernel<D> kernel_;
@@ -81,6 +83,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   physics::ElasticModuli elastic_;
   physics::MonaghanViscosity av_soil_, av_water_;
   double drag_ = 0.0;           // n^2 rho_w g / k
+  V head_water_, head_soil_;    // the head gradient's pull per unit mass of each phase
+  neighbors::PeriodicX period_;
   double gamma_ref_ = 0.0;      // modulus decay (0: none)
   double c_soil_ = 0.0;         // P-wave speed of the skeleton [m/s]
   double max_acc_ = 0.0;
@@ -92,11 +96,12 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
-  std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
+  std::vector<double> c_, drho_, volume_, scaled_volume_, inverse_mass_, diffusion_;
   bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;
   std::vector<V> gauge_force_;
+  physics::BiotDragWork<V> drag_work_;
 };
 
 using SoilWaterCoupled = SoilWaterCoupledOf<2>;

@@ -6,11 +6,14 @@
 #    (the issue's bound; measured 0.05 %), the water pressure within 3 % of rho_w g (H_w - y)
 #    (1.0 %), and no drift: both phases below 0.1 % of sqrt(g H) (2e-6 and 5e-4 m/s);
 #  - the drag of eqs. 6.6-6.7 on a free block (data/soil-water-drag, 0.3 s): the relative
-#    velocity within 2 % of exp(-lambda t) (0.43 %);
+#    velocity within 2 % of exp(-lambda t) (0.044 %);
 #  - Terzaghi's self-weight consolidation (data/consolidation-terzaghi, 2 s, T_v to 1.3): over
 #    0.05 <= T_v <= 1 the surface settlement within 5 % of the final settlement of the series
-#    (the issue's bound; measured 4.6 %) and the excess pore pressure isochrones within 6 % RMS
-#    of gamma' H (measured 5.1 % at T_v 0.065, below 5 % from T_v 0.1; the issue asks 5 %);
+#    (the issue's bound; measured 2.9 %) and the excess pore pressure isochrones within 5 % RMS
+#    of gamma' H (the issue's bound; measured 4.2 %);
+#  - Darcy's law (data/darcy-seepage, periodic along x, head gradient 0.5, 0.5 s): the flux
+#    n (v_w - v_s) within 2 % of k i (the issue's bound; measured 0.4 %), and the soil sheared by
+#    the seepage force within 10 % RMS of gamma_w i (H y - y^2/2) / G (measured 7.6 %);
 #  - a stiff drag (k = 1e-7 m/s, lambda dt = 5e3) runs without NaN and holds the phases together;
 #  - a restart continues exactly: 17 + 23 steps give the RESTART.DAT and STEP.DAT data lines of
 #    40 (the drag and the Verlet acceleration are carried in the state);
@@ -38,7 +41,11 @@ run_scene "$B" "$S/data/consolidation-terzaghi/scene.txt" "$W/terz" ||
   fail "consolidation: $(tail -1 "$W/terz/dlsph.log")"
 "$B/validate_liquefaction" consolidation "$W/terz" | tail -2 | tee "$W/terz.txt"
 awk '$1 == "settlement_error_max" && $2 > 0.05 {print "consolidation: settlement more than 5 % off"; exit 1}
-     $1 == "isochrone_error_max" && $2 > 0.06 {print "consolidation: isochrones more than 6 % off"; exit 1}' "$W/terz.txt"
+     $1 == "isochrone_error_max" && $2 > 0.05 {print "consolidation: isochrones more than 5 % off"; exit 1}' "$W/terz.txt"
+
+run_scene "$B" "$S/data/darcy-seepage/scene.txt" "$W/darcy" || fail "darcy: $(tail -1 "$W/darcy/dlsph.log")"
+"$B/validate_liquefaction" darcy "$W/darcy" --max-error 0.02 | tail -3 | tee "$W/darcy.txt"
+awk '$1 == "soil_shear_rms" && $4 > 0.10 {print "darcy: soil shear more than 10 % off"; exit 1}' "$W/darcy.txt"
 
 for t in soil-top:2 pore-water-bottom:1; do
   id=$(awk -v l="${t%%:*}" '$2 == "TRACK" && $3 == l {print $1}' "$W/terz/2.dat")
@@ -66,4 +73,9 @@ expect_refusal "a third material" "two materials" "$W/bad.txt"
 sed 's/^mode soil-water/mode bingham/; /^soil_density\|^porosity\|^permeability\|^young\|^poisson\|^k0\|^artificial_viscosity/d' \
   "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
 expect_refusal "overlap outside the soil-water mode" "overlaps the material contour" "$W/bad.txt"
+sed 's/^periodic_x1 0.2/periodic_x1 0.205/' "$S/data/darcy-seepage/scene.txt" > "$W/bad.txt"
+expect_refusal "a period that is not whole spacings" "whole number of spacings" "$W/bad.txt"
+sed 's/^mode soil-water/mode water/; /^soil_density\|^porosity\|^permeability\|^young\|^poisson\|^k0\|^head_gradient\|^track soil/d; /^material 2/,/^end/d' \
+  "$S/data/darcy-seepage/scene.txt" > "$W/bad.txt"
+expect_refusal "periodic outside the soil-water mode" "periodic_x0" "$W/bad.txt"
 echo "soil-water: ok"

@@ -1,5 +1,5 @@
-// The Biot drag (book eqs. 6.6-6.7), implicit pair by pair: momentum kept to round-off, the
-// two-body relaxation exact, and no step too large.
+// The Biot drag (book eqs. 6.6-6.7) by backward Euler: momentum kept to round-off, the
+// two-body step exact, a steady seepage at its Darcy value, and no step too large.
 #include "sph/physics/drag_biot.h"
 
 #include <gtest/gtest.h>
@@ -30,15 +30,16 @@ sph::neighbors::PairList all_pairs(int n, double w) {
 }
 }  // namespace
 
-TEST(BiotDrag, TwoParticlesRelaxAsTheExactTwoBodySolution) {
+TEST(BiotDrag, TwoParticlesTakeTheBackwardEulerStep) {
   const auto pairs = all_pairs(1, 2.0);
   std::vector<char> soil{1, 0};
   std::vector<double> m{1.0 / 3.0, 1.0}, vol{0.5, 0.25};   // inverse masses: m = 3 and 1
   std::vector<Vec2> v{{0.0, 0.0}, {1.0, -2.0}};
   const double C = 4.0, dt = 0.3;
-  ph::apply_biot_drag(pairs, soil, m, vol, C, dt, v);
+  ph::BiotDragWork<Vec2> work;
+  ph::apply_biot_drag(pairs, soil, m, vol, C, dt, v, work);
   const double c = C * 0.5 * 0.25 * 2.0;
-  const double decay = std::exp(-c * (1.0 / 3.0 + 1.0) * dt);
+  const double decay = 1.0 / (1.0 + c * (1.0 / 3.0 + 1.0) * dt);
   EXPECT_NEAR(v[1].x - v[0].x, 1.0 * decay, 1e-15);
   EXPECT_NEAR(v[1].y - v[0].y, -2.0 * decay, 1e-15);
   EXPECT_NEAR(3.0 * v[0].x + v[1].x, 1.0, 1e-15);   // momentum
@@ -60,7 +61,9 @@ TEST(BiotDrag, KeepsMomentumToRoundOffAndStaysBoundedAtAnyStiffness) {
     Vec2 p0;
     double vmax0 = 0.0;
     for (int i = 0; i < 2 * n; ++i) p0 += v[i] * m[i], vmax0 = std::max(vmax0, norm(v[i]));
-    ph::apply_biot_drag(pairs, soil, im, vol, C, 1e-3, v);
+    ph::BiotDragWork<Vec2> work;
+    const ph::DragSolve solve = ph::apply_biot_drag(pairs, soil, im, vol, C, 1e-3, v, work);
+    EXPECT_LE(solve.residual, 1e-12) << "C " << C;
     Vec2 p1;
     double vmax1 = 0.0;
     for (int i = 0; i < 2 * n; ++i) p1 += v[i] * m[i], vmax1 = std::max(vmax1, norm(v[i]));
@@ -75,7 +78,33 @@ TEST(BiotDrag, AFixedSoilParticleTakesNoImpulse) {
   std::vector<char> soil{1, 0};
   std::vector<double> im{0.0, 1.0}, vol{0.5, 0.25};
   std::vector<Vec2> v{{0.0, 0.0}, {1.0, 0.0}};
-  ph::apply_biot_drag(pairs, soil, im, vol, 4.0, 0.3, v);
+  ph::BiotDragWork<Vec2> work;
+  ph::apply_biot_drag(pairs, soil, im, vol, 4.0, 0.3, v, work);
   EXPECT_EQ(v[0].x, 0.0);
-  EXPECT_NEAR(v[1].x, std::exp(-4.0 * 0.5 * 0.25 * 2.0 * 0.3), 1e-15);
+  EXPECT_NEAR(v[1].x, 1.0 / (1.0 + 4.0 * 0.5 * 0.25 * 2.0 * 0.3), 1e-15);
+}
+
+TEST(BiotDrag, AKickThenTheDragHoldsASteadySeepageAtItsDarcyValue) {
+  // Water particles driven by a uniform acceleration a through soil held by a large mass:
+  // kick a dt, then the drag, step after step, must settle at v = a / lambda, lambda the sum
+  // of c_ij / m_i over the particle's pairs, at any lambda dt (the pair-by-pair exponential
+  // gave (a dt / 2) coth(lambda dt / 2) for half steps, 1.56 times too fast at lambda dt 2.75).
+  const int n = 6;
+  const auto pairs = all_pairs(n, 1.0);
+  std::vector<char> soil(2 * n, 0);
+  for (int i = 0; i < n; ++i) soil[i] = 1;
+  std::vector<double> im(2 * n), vol(2 * n, 0.1);
+  for (int i = 0; i < 2 * n; ++i) im[i] = i < n ? 1e-12 : 1.0 / 0.02;
+  const double C = 50.0, a = 0.7;
+  const double lambda = C * 0.1 * 0.1 * 1.0 * n * im[n];   // per water particle
+  for (double dt : {1e-3, 0.05, 2.0}) {
+    std::vector<Vec2> v(2 * n);
+    ph::BiotDragWork<Vec2> work;
+    for (int step = 0; step < 400; ++step) {
+      for (int i = n; i < 2 * n; ++i) v[i].x += a * dt;
+      ph::apply_biot_drag(pairs, soil, im, vol, C, dt, v, work);
+    }
+    for (int i = n; i < 2 * n; ++i)
+      EXPECT_NEAR(v[i].x / (a / lambda), 1.0, 2e-6) << "lambda dt " << lambda * dt;
+  }
 }
