@@ -19,7 +19,9 @@
 //   validate_liquefaction darcy DIR   a saturated soil layer on a fixed floor, periodic along x,
 //       with a head gradient i (2.dat HEADGRAD, PERX0, PERX1): the Darcy flux
 //       q = n (dx_w - dx_s) / dt, from the mean displacements of the two phases over the second
-//       half of the run (--from T to change), against k i, judged; and the soil's mean
+//       half of the run (--from T to change), against k (i - a / g), judged (a: the water's
+//       mean acceleration over that window, from its velocities at the two ends: the column's
+//       shear wave still rings), and against k i, reported; and the soil's mean
 //       displacement over depth against the seepage force's shear u(y) = gamma_w i (H y - y^2/2)
 //       / G, reported;
 //   validate_liquefaction fronts DIR   a soil-water flow (NNB 3): the fronts of the soil and of
@@ -485,7 +487,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
   const double f = par.density * gk * i;   // the seepage force per unit volume
   const sph::io::ColumnTable move(dir + "/MOVE.MGF");
   const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
-            cy = move.require("y");
+            cy = move.require("y"), cvx = move.require("vx");
   const auto& frames = move.blocks();
   if (frames.size() < 3) throw sph::InputError({move.path(), 0, "frame"}, "needs at least three frames");
   const double t_end = frames.back().time;
@@ -510,13 +512,14 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
   double t_prev = frames.front().time;
   std::vector<double> row_prev(rows, 0.0);
   std::vector<double> flux_from_w, flux_from_s, flux_to_w, flux_to_s;
+  double vw_from = 0;
   double xw_from = 0, xs_from = 0, xwi_from = 0, xsi_from = 0, t_from = -1;
   // The interior: farther than a kernel support from the floor and from the surface.
   const double edge = 2.4 * par.smoothing_length;
   double window = 0.0;
   for (std::size_t k = 1; k < frames.size(); ++k) {
     const auto& b = frames[k];
-    double sw = 0, ss = 0, swi = 0, ssi = 0;
+    double sw = 0, ss = 0, swi = 0, ssi = 0, vw = 0;
     int nw = 0, ns = 0, nwi = 0, nsi = 0;
     std::vector<double> row_sum(rows, 0.0), roww_sum(rows, 0.0);
     std::vector<int> row_n(rows, 0), roww_n(rows, 0);
@@ -534,6 +537,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       const int row = std::clamp(static_cast<int>((y0[id] - bed) / dx), 0, rows - 1);
       if (it->second == 1) {
         sw += u, ++nw;
+        vw += r[cvx];
         if (inner) swi += u, ++nwi;
         roww_sum[row] += u;
         ++roww_n[row];
@@ -552,7 +556,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       if (t_from < 0) {
         flux_from_w = roww_mean;
         flux_from_s = row_mean;
-        t_from = b.time, xw_from = sw / nw, xs_from = ss / ns;
+        t_from = b.time, xw_from = sw / nw, xs_from = ss / ns, vw_from = vw / nw;
         xwi_from = swi / std::max(1, nwi), xsi_from = ssi / std::max(1, nsi);
       } else {
         const double dt = b.time - t_prev;
@@ -568,9 +572,16 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       if (!(t_from >= 0) || !(b.time > t_from))
         throw sph::InputError({move.path(), 0, "time"}, "the window from --from holds no two frames");
       const double q = n * ((sw / nw - xw_from) - (ss / ns - xs_from)) / (b.time - t_from);
-      const double err = std::abs(q - q_exact) / q_exact;
+      // The water's momentum balance, n rho_w dv_w/dt = n rho_w g i - R, makes the window's
+      // mean flux k (i - <dv_w/dt> / g): the column still rings (its shear wave), and the
+      // window's mean acceleration is the change of the water's mean velocity over it.
+      const double accel = (vw / nw - vw_from) / (b.time - t_from);
+      const double q_ref = par.permeability * (i - accel / gk);
+      const double err = std::abs(q - q_ref) / q_exact;
       const double qi = n * ((swi / std::max(1, nwi) - xwi_from) - (ssi / std::max(1, nsi) - xsi_from)) /
                         (b.time - t_from);
+      std::printf("# the water's mean acceleration over the window %.4g m/s2: the reference flux "
+                  "k (i - a / g) = %.6g m/s\n", accel, q_ref);
       std::printf("# darcy %s: k %.4g m/s, i %.4g, n %.3g: Darcy flux k i = %.5g m/s, seepage speed "
                   "k i / n = %.5g m/s; window %.4g .. %.4g s\n",
                   dir.c_str(), par.permeability, i, n, q_exact, q_exact / n, t_from, b.time);
@@ -589,8 +600,9 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
         std::printf("%.4g %.5g %.5g %.5g\n", y, u, exact, qr);
       }
       std::printf("# columns: measure value reference relative_error\n");
-      std::printf("darcy_flux %.6g %.6g %.5f\n", q, q_exact, err);
-      std::printf("darcy_flux_interior %.6g %.6g %.5f\n", qi, q_exact, std::abs(qi - q_exact) / q_exact);
+      std::printf("darcy_flux %.6g %.6g %.5f\n", q, q_ref, err);
+      std::printf("darcy_flux_interior %.6g %.6g %.5f\n", qi, q_ref, std::abs(qi - q_ref) / q_exact);
+      std::printf("darcy_flux_against_k_i %.6g %.6g %.5f\n", q, q_exact, std::abs(q - q_exact) / q_exact);
       std::printf("soil_shear_rms %.5g %.5g %.5f\n", std::sqrt(e2 / rows), u_top,
                   std::sqrt(e2 / rows) / u_top);
       return verdict(err, bound);

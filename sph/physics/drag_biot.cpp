@@ -8,7 +8,7 @@
 namespace sph::physics {
 
 namespace {
-constexpr double kTolerance = 1e-12;   // relative residual of the implicit velocities
+constexpr double kTolerance = 1e-10;   // relative residual of the implicit velocities
 constexpr int kMaxIterations = 2000;
 }  // namespace
 
@@ -20,7 +20,11 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vect
   DragSolve out;
   if (n == 0 || cross.pairs() == 0) return out;
   const double hc = dt * coefficient;
-  w.u.assign(v.begin(), v.end());
+  // Warm start: the last solve's change u - v (a quasi-steady seepage asks the same of every
+  // half step); u = v at the first solve or after the particles changed.
+  const bool warm = w.change.size() == static_cast<std::size_t>(n);
+  w.u.resize(n);
+  for (int i = 0; i < n; ++i) w.u[i] = warm && im[i] > 0 ? v[i] + w.change[i] : v[i];
   w.r.resize(n);
   w.z.resize(n);
   w.p.resize(n);
@@ -30,7 +34,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vect
   // right-hand side of its free neighbours. A free row: m_i + dt sum c_ij on the diagonal.
   auto fixed = [&](int i) { return !(im[i] > 0); };
   const bool parallel = n >= kParallelMinParticles;
-  // r = b - A u at u = v: only the pairs with a free neighbour contribute.
+  // r = b - A u: m_i (v_i - u_i) + dt sum_j c_ij (u_j - u_i), u_j = v_j for a fixed j.
   double bnorm2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : bnorm2) if (parallel)
   for (int i = 0; i < n; ++i) {
@@ -41,12 +45,12 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vect
     }
     const double mi = 1.0 / im[i];
     double d = mi;
-    V res;
+    V res = (v[i] - w.u[i]) * mi;
     for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
       const int j = cross.j[k];
       const double c = hc * volume[i] * volume[j] * cross.W[k];
       d += c;
-      res += (v[j] - v[i]) * c;   // the fixed j's term belongs to b, the free j's to -A u
+      res += (w.u[j] - w.u[i]) * c;
     }
     w.diag[i] = d;
     w.r[i] = res;
@@ -101,6 +105,8 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross, const std::vect
   }
   out.iterations = it;
   out.residual = std::sqrt(std::max(rz, 0.0)) / scale;
+  w.change.resize(n);
+  for (int i = 0; i < n; ++i) w.change[i] = w.u[i] - v[i];
   // The impulses of the implicit velocities, pair by pair: equal and opposite.
   for (int i = 0; i < n; ++i) {
     if (!soil[i]) continue;

@@ -10,9 +10,9 @@
 // It is applied by backward Euler over dt, all pairs at once: the velocities u solve
 //   m_i u_i + dt sum_j c_ij (u_i - u_j) = m_i v_i,   c_ij = C V_i V_j W_ij,
 // a symmetric positive definite system solved by conjugate gradients (Jacobi-preconditioned,
-// from u = v), and each pair then passes the equal and opposite impulse dt c_ij (u_j - u_i),
-// so that momentum is kept to round-off whatever the solver's residual. Backward Euler is
-// stable at any step (for k -> 0 the phases move together), and a step "kick by the other
+// warm-started from the last solve's change u - v, to a relative residual of 1e-10). Each
+// pair then passes the equal and opposite impulse dt c_ij (u_j - u_i), so that momentum is
+// kept to round-off whatever the solver's residual. Backward Euler is stable at any step (for k -> 0 the phases move together), and a step "kick by the other
 // forces, then drag" leaves a steady seepage at exactly its Darcy value a / lambda: the
 // pair-by-pair exponential it replaces gave (a dt / 2) coth(lambda dt / 2) there, too fast by
 // (lambda dt)^2 / 12 for small lambda dt and by lambda dt / 2 for large (docs/physics.md).
@@ -32,6 +32,7 @@ struct DragSolve {
 template <class V>
 struct BiotDragWork {
   std::vector<V> u, r, z, p, q;
+  std::vector<V> change;   // u - v of the last solve: the next one's warm start
   std::vector<double> diag;
 };
 
