@@ -124,7 +124,7 @@ int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
   if (par.mode != sph::Mode::Bingham || par.cohesion != 0 || par.friction_angle != 0)
     throw sph::InputError({dir + "/2.dat", 0, "COHESION"},
                           "tilted-layer compares a Newtonian layer: NNB 2 with c = 0 and phi = 0");
-  if (par.tilt == 0 && par.shake_amplitude == 0)
+  if (par.tilt == 0 && par.shake_amplitude == 0 && par.shake_record_t.empty())
     throw sph::InputError({dir + "/2.dat", 0, "TILT"}, "neither a tilt nor a shaking is given");
   const double dx = par.spacing;
   const double g = std::hypot(par.gx, par.gy);
@@ -163,6 +163,15 @@ int tilted_layer(const std::string& dir, sph::cli::Parser& cli) {
     double a = 0.0;
     if (par.shake_amplitude != 0 && t >= par.shake_start && (par.shake_end <= 0 || t < par.shake_end))
       a = par.shake_amplitude * std::sin(2 * kPi * par.shake_frequency * (t - par.shake_start));
+    // A recorded base acceleration: linear between its rows, none outside them.
+    const std::vector<double>& rt = par.shake_record_t;
+    const double tau = t - par.shake_start;
+    if (!rt.empty() && tau >= rt.front() && tau <= rt.back()) {
+      std::size_t k = 1;
+      while (k + 1 < rt.size() && rt[k] < tau) ++k;
+      const double f = (tau - rt[k - 1]) / (rt[k] - rt[k - 1]);
+      a = par.shake_record_a[k - 1] + f * (par.shake_record_a[k] - par.shake_record_a[k - 1]);
+    }
     fx = g * std::sin(th) - a;
     fz = -g * std::cos(th);
   };

@@ -216,6 +216,21 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.tilt_time >= 0, "TILTT", "must not be negative");
   need(p.tilt_ramp >= 0, "TILTRAMP", "must not be negative (0: at once)");
   need(std::isfinite(p.shake_amplitude), "SHAKEA", "must be a number");
+  if (!p.shake_record_t.empty()) {
+    need(p.shake_amplitude == 0, "SHAKEA",
+         "a sine (SHAKEA) and a record (NSHAKE) cannot both drive the base: give one");
+    need(p.shake_record_t.size() >= 2 && p.shake_record_t.size() == p.shake_record_a.size(),
+         "NSHAKE", "a record needs at least two rows of time and acceleration");
+    need(p.shake_start >= 0, "SHAKET0", "must not be negative");
+    bool ordered = true, finite = true;
+    for (std::size_t k = 0; k < p.shake_record_t.size(); ++k) {
+      finite = finite && std::isfinite(p.shake_record_t[k]) &&
+               (k >= p.shake_record_a.size() || std::isfinite(p.shake_record_a[k]));
+      if (k > 0) ordered = ordered && p.shake_record_t[k] > p.shake_record_t[k - 1];
+    }
+    need(finite, "SHAKE", "every row must be finite");
+    need(ordered, "SHAKE", "the record's times must increase");
+  }
   if (p.shake_amplitude != 0) {
     need(p.shake_frequency > 0, "SHAKEF", "must be positive when SHAKEA is given");
     need(p.shake_start >= 0, "SHAKET0", "must not be negative");

@@ -52,6 +52,9 @@ struct Parameters {
   double shake_frequency = 1.0;     // [Hz]
   double shake_start = 0.0;         // [s]
   double shake_end = 0.0;           // [s] (0: no end)
+  // Or a recorded base acceleration along x (io/acceleration_record.h): times [s] counted from
+  // shake_start and values [m/s2], linear between rows, none outside them; empty: no record.
+  std::vector<double> shake_record_t, shake_record_a;
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115

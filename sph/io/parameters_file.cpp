@@ -1,5 +1,6 @@
 #include "sph/io/parameters_file.h"
 
+#include <cstdio>
 #include <iomanip>
 #include <map>
 #include <set>
@@ -55,6 +56,17 @@ void write_parameters(const std::string& path, const Parameters& params,
   line(os, std::to_string(p.gauges.size()), "NGAUGE", "force gauges (FORCE.DAT) [-]");
   for (std::size_t k = 0; k < p.gauges.size(); ++k)
     line(os, std::to_string(k + 1), "GAUGE", p.gauges[k]);
+  if (!p.shake_record_t.empty()) {
+    line(os, std::to_string(p.shake_record_t.size()), "NSHAKE",
+         "recorded base acceleration along x, rows 't SHAKE a': t [s] from SHAKET0, a [m/s2]");
+    char buf[64];
+    for (std::size_t k = 0; k < p.shake_record_t.size(); ++k) {
+      std::snprintf(buf, sizeof buf, "%.17g", p.shake_record_a[k]);
+      char tb[32];
+      std::snprintf(tb, sizeof tb, "%.17g", p.shake_record_t[k]);
+      line(os, tb, "SHAKE", buf);
+    }
+  }
   // The end marker: a 2.dat cut short (a full disk, a copy stopped half way) is refused instead
   // of read with its tracks and gauges silently missing.
   line(os, std::to_string(p.particle_count), "END", "end of 2.dat: the particle count again");
@@ -93,7 +105,8 @@ Parameters read_parameters(const std::string& path) {
   for (; k < recs.size(); ++k) {
     const Record& r = recs[k];
     std::string key = key_of(r);
-    if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE" || key == "END")
+    if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE" || key == "NSHAKE" ||
+        key == "SHAKE" || key == "END")
       break;
     auto it = by_key.find(key);
     if (it == by_key.end()) file.fail(r, key, "unknown parameter name");
@@ -139,6 +152,20 @@ Parameters read_parameters(const std::string& path) {
       file.fail(r, "GAUGE", "gauges must be numbered 1, 2, ... in order");
     p.gauges.push_back(label.empty() ? "gauge" + std::to_string(index) : label);
   });
+  if (k < recs.size() && key_of(recs[k]) == "NSHAKE") {
+    const long n = file.integer(recs[k], 0, "NSHAKE");
+    if (n < 2) file.fail(recs[k], "NSHAKE", "a record needs at least two rows");
+    ++k;
+    for (long c = 0; c < n; ++c, ++k) {
+      if (k >= recs.size() || key_of(recs[k]) != "SHAKE")
+        throw InputError({path, k < recs.size() ? recs[k].line : 0, "SHAKE"},
+                         "NSHAKE says " + std::to_string(n) + " rows 't SHAKE a'; row " +
+                             std::to_string(c + 1) + " is not one");
+      file.require_fields(recs[k], 3, "'t SHAKE a'");
+      p.shake_record_t.push_back(file.number(recs[k], 0, "SHAKE t"));
+      p.shake_record_a.push_back(file.number(recs[k], 2, "SHAKE a"));
+    }
+  }
   if (k >= recs.size())
     throw InputError({path, recs.back().line, "END"},
                      "the file ends without its last line 'N END': it was cut short (the lines "

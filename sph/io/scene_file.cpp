@@ -13,6 +13,7 @@
 #include "sph/geometry/raster.h"
 #include "sph/geometry/terrain.h"
 #include "sph/io/raster_file.h"
+#include "sph/io/acceleration_record.h"
 #include "sph/io/records.h"
 
 namespace sph::io {
@@ -50,6 +51,7 @@ Scene parse(const RecordFile& file) {
   for (const ParameterField& f : parameter_table())
     if (f.scene_key[0] != '\0') by_scene_key[f.scene_key] = &f;
   std::map<std::string, const Record*> given;  // scene key -> the record that gave it
+  int shake_record_line = 0;
   bool have_mode = false, have_h = false;
   int ratio_line = 0;
   double slope_deg = 0.0;
@@ -304,6 +306,17 @@ Scene parse(const RecordFile& file) {
           file.fail(r, raster, "a release raster needs a terrain read from a raster");
         raster_releases.push_back({rel.id, rel.name, beside(file.path(), raster), r.line, thickness});
       }
+    } else if (key == "shake_record") {
+      // shake_record FILE [scale S]: a recorded base acceleration along x, beside the scene.
+      if (!p.shake_record_t.empty()) file.fail(r, "shake_record", "given twice");
+      if (r.tokens.size() != 2 && !(r.tokens.size() == 4 && r.tokens[2] == "scale"))
+        file.fail(r, "shake_record", "expected 'shake_record FILE [scale S]' (S = 9.81 for a record in g)");
+      const double scale = r.tokens.size() == 4 ? file.number(r, 3, "shake_record scale") : 1.0;
+      if (!(scale != 0)) file.fail(r, "shake_record scale", "must not be 0");
+      const AccelerationRecord rec = read_acceleration_record(beside(file.path(), r.tokens[1]), scale);
+      p.shake_record_t = rec.t;
+      p.shake_record_a = rec.a;
+      shake_record_line = r.line;
     } else if (key == "track") {
       // track LABEL x y [material M]  (the material particle nearest the point, of material M
       // where phases overlap)  |  track LABEL id N
@@ -556,6 +569,10 @@ Scene parse(const RecordFile& file) {
     const auto it = given.find(scene_key);
     if (it != given.end()) line = it->second->line;
     if (key == "GX" || key == "GY" || key == "GZ") scene_key = "gravity";
+    if (key == "NSHAKE" || key == "SHAKE") {
+      scene_key = "shake_record";
+      line = shake_record_line;
+    }
     throw InputError({file.path(), line, scene_key.empty() ? key : scene_key},
                      problem.substr(problem.find(':') + 2));
   }

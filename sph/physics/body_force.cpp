@@ -1,5 +1,6 @@
 #include "sph/physics/body_force.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -18,7 +19,11 @@ BodyForceOf<D>::BodyForceOf(const Parameters& p)
       amplitude_(p.shake_amplitude),
       frequency_(p.shake_frequency),
       start_(p.shake_start),
-      end_(p.shake_end) {}
+      end_(p.shake_end),
+      record_t_(p.shake_record_t),
+      record_a_(p.shake_record_a) {
+  for (double a : record_a_) record_peak_ = std::max(record_peak_, std::abs(a));
+}
 
 template <int D>
 double BodyForceOf<D>::tilt_angle(double t) const {
@@ -29,6 +34,15 @@ double BodyForceOf<D>::tilt_angle(double t) const {
 
 template <int D>
 double BodyForceOf<D>::base_acceleration(double t) const {
+  if (!record_t_.empty()) {
+    const double tau = t - start_;
+    if (tau < record_t_.front() || tau > record_t_.back()) return 0.0;
+    const auto it = std::upper_bound(record_t_.begin(), record_t_.end(), tau);
+    if (it == record_t_.end()) return record_a_.back();
+    const std::size_t k = static_cast<std::size_t>(it - record_t_.begin());
+    const double f = (tau - record_t_[k - 1]) / (record_t_[k] - record_t_[k - 1]);
+    return record_a_[k - 1] + f * (record_a_[k] - record_a_[k - 1]);
+  }
   if (amplitude_ == 0 || t < start_ || (end_ > 0 && t >= end_)) return 0.0;
   return amplitude_ * std::sin(2 * kPi * frequency_ * (t - start_));
 }
@@ -52,7 +66,7 @@ Vec<D> BodyForceOf<D>::at(double t) const {
 
 template <int D>
 double BodyForceOf<D>::largest() const {
-  return norm(g_) + std::abs(amplitude_);
+  return norm(g_) + std::abs(amplitude_) + record_peak_;
 }
 
 template <int D>
@@ -70,6 +84,12 @@ std::string BodyForceOf<D>::describe() const {
     os << " base shaking " << amplitude_ << " m/s2 at " << frequency_ << " Hz along x from t = "
        << start_ << " s";
     if (end_ > 0) os << " to " << end_ << " s";
+  }
+  if (!record_t_.empty()) {
+    if (tilt_ != 0) os << ";";
+    os << " recorded base acceleration along x, " << record_t_.size() << " rows over "
+       << record_t_.back() - record_t_.front() << " s from t = " << start_ + record_t_.front()
+       << " s, peak " << record_peak_ << " m/s2";
   }
   return os.str();
 }

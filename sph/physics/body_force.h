@@ -13,8 +13,11 @@
 // descends towards +x: gravity (0, -g) becomes (g sin theta, -g cos theta). The book gives
 // Hamada's tilt as 4.2 % (2.4 deg): tan theta = 0.042.
 // a_base(t) = A sin(2 pi f (t - shake_start)) for shake_start <= t < shake_end (no end if
-// shake_end is 0): the 1 Hz shaking of book 6.2.1 is A = amplitude, f = 1.
+// shake_end is 0): the 1 Hz shaking of book 6.2.1 is A = amplitude, f = 1. Or a recorded
+// acceleration (shake_record): linear between its rows at t - shake_start, 0 before its first
+// row and after its last.
 #include <string>
+#include <vector>
 
 #include "sph/config/parameters.h"
 #include "sph/core/vec.h"
@@ -29,7 +32,7 @@ class BodyForceOf {
   Vec<D> at(double t) const;
   // An upper bound of |at(t)| over every t, for the time-step bound.
   double largest() const;
-  bool varies() const { return tilt_ != 0 || amplitude_ != 0; }
+  bool varies() const { return tilt_ != 0 || amplitude_ != 0 || !record_t_.empty(); }
   // The tilt angle [rad] and the base acceleration [m/s2] at time t.
   double tilt_angle(double t) const;
   double base_acceleration(double t) const;
@@ -40,6 +43,8 @@ class BodyForceOf {
   Vec<D> g_;
   double tilt_ = 0.0, tilt_time_ = 0.0, tilt_ramp_ = 0.0;   // [rad], [s], [s]
   double amplitude_ = 0.0, frequency_ = 0.0, start_ = 0.0, end_ = 0.0;
+  std::vector<double> record_t_, record_a_;
+  double record_peak_ = 0.0;   // largest |a| of the record
 };
 
 using BodyForce = BodyForceOf<2>;

@@ -132,6 +132,30 @@ TEST(ParametersFile, ThreeDimensionalWaterRoundTrips) {
   EXPECT_TRUE(problems.empty()) << problems[0];
 }
 
+TEST(ParametersFile, AnAccelerationRecordRoundTripsToTheLastDigit) {
+  sph::test::ScratchDir dir;
+  sph::Parameters p = distinct(sph::Mode::Bingham);
+  p.shake_amplitude = 0.0;
+  p.shake_record_t = {0.0, 0.01, 0.025, 1.0 / 3.0};
+  p.shake_record_a = {0.0, -1.2345678901234567, 3e-9, 2.5};
+  ASSERT_TRUE(sph::check_parameters(p).empty());
+  sph::io::write_parameters(dir.file("2.dat"), p, "test");
+  const sph::Parameters r = sph::io::read_parameters(dir.file("2.dat"));
+  EXPECT_EQ(r.shake_record_t, p.shake_record_t);
+  EXPECT_EQ(r.shake_record_a, p.shake_record_a);
+  EXPECT_EQ(r.tracks.size(), p.tracks.size());
+  // Times that do not increase, or a sine beside the record, are refused.
+  p.shake_record_t[2] = 0.01;
+  std::string all;
+  for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+  EXPECT_NE(all.find("SHAKE:"), std::string::npos) << all;
+  p.shake_record_t[2] = 0.025;
+  p.shake_amplitude = 1.0;
+  all.clear();
+  for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+  EXPECT_NE(all.find("SHAKEA:"), std::string::npos) << all;
+}
+
 TEST(ParametersFile, DefaultsForOmittedFieldsAndFortranNumbers) {
   sph::test::ScratchDir dir;
   const auto p = sph::io::read_parameters(

@@ -72,6 +72,26 @@ TEST(BodyForce, ShakingSubtractsTheBaseAccelerationAlongXBetweenStartAndEnd) {
   EXPECT_NE(b.describe().find("1 Hz"), std::string::npos);
 }
 
+TEST(BodyForce, ARecordIsLinearBetweenItsRowsAndNothingOutside) {
+  sph::Parameters p;
+  p.gy = -9.8;
+  p.shake_start = 1.0;   // the record's time 0 is t = 1 s
+  p.shake_record_t = {0.0, 0.5, 1.0, 2.0};
+  p.shake_record_a = {0.0, 2.0, -1.0, 3.0};
+  const ph::BodyForce b(p);
+  EXPECT_TRUE(b.varies());
+  EXPECT_EQ(b.at(0.9).x, 0.0);                     // before the record
+  EXPECT_NEAR(b.at(1.25).x, -1.0, 1e-12);          // the material feels -a
+  EXPECT_NEAR(b.at(1.5).x, -2.0, 1e-12);           // on a row
+  EXPECT_NEAR(b.at(1.75).x, -0.5, 1e-12);
+  EXPECT_NEAR(b.at(2.5).x, -1.0, 1e-12);
+  EXPECT_NEAR(b.at(3.0).x, -3.0, 1e-12);           // the last row
+  EXPECT_EQ(b.at(3.01).x, 0.0);                    // after it
+  EXPECT_EQ(b.at(1.75).y, -9.8);
+  EXPECT_NEAR(b.largest(), 12.8, 1e-12);
+  EXPECT_NE(b.describe().find("4 rows"), std::string::npos) << b.describe();
+}
+
 TEST(BodyForce, ParameterChecksNameTheField) {
   sph::Parameters p;
   p.tilt = 50;
