@@ -17,8 +17,9 @@ const unsigned kTait = mode_bit(Mode::Water) | mode_bit(Mode::SoilWater);
 const unsigned kEP =
     mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::CamClay);
 const unsigned kSoil = kEP | mode_bit(Mode::SoilWater);  // a stressed soil skeleton
-const unsigned kDP = mode_bit(Mode::DruckerPrager);
-const unsigned kFriction = mode_bit(Mode::Bingham) | mode_bit(Mode::DruckerPrager);
+const unsigned kFriction =
+    mode_bit(Mode::Bingham) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::SoilWater);
+const unsigned kDPLaw = mode_bit(Mode::DruckerPrager) | mode_bit(Mode::SoilWater);
 const unsigned kMCC = mode_bit(Mode::CamClay);
 const unsigned kElasticModulus =
     mode_bit(Mode::Elastic) | mode_bit(Mode::DruckerPrager) | mode_bit(Mode::SoilWater);
@@ -154,9 +155,9 @@ std::vector<ParameterField> make_table() {
       {"CONT", "continuity", "-", "1 summation 2.51, 2 normalised 2.52, 3 rate 2.55",
        FieldKind::Integer, kEP, false, INTEGER(continuity)},
       {"PSI", "dilatancy_angle", "deg", "dilatancy angle (psi = phi: associated)",
-       FieldKind::Real, kDP, false, REAL(dilatancy_angle)},
+       FieldKind::Real, kDPLaw, false, REAL(dilatancy_angle)},
       {"TCUT", "tension_cutoff", "Pa", "largest mean stress p allowed (tension > 0)",
-       FieldKind::Real, kDP, false, REAL(tension_cutoff)},
+       FieldKind::Real, kDPLaw, false, REAL(tension_cutoff)},
       {"LAMBDA", "lambda", "-", "compression index", FieldKind::Real, kMCC, true,
        REAL(mcc_lambda)},
       {"KAPPA", "kappa", "-", "swelling index", FieldKind::Real, kMCC, true, REAL(mcc_kappa)},
@@ -294,6 +295,12 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     }
     need(p.excess_pore_pressure == 0 || p.k0 == 0, "K0",
          "must be 0 with EXCESS 1 (the soil then starts without effective stress)");
+  }
+  if (p.mode == Mode::SoilWater) {
+    need(p.friction_angle >= 0 && p.friction_angle < 90, "PHI", "must lie in [0, 90) degrees (0 with COHESION 0: elastic soil)");
+    need(p.cohesion >= 0, "COHESION", "must not be negative");
+    need(p.dilatancy_angle >= 0 && p.dilatancy_angle <= p.friction_angle, "PSI",
+         "must lie in [0, PHI]");
   }
   if (p.mode == Mode::Bingham || p.mode == Mode::DruckerPrager) {
     need(p.cohesion >= 0, "COHESION", "must not be negative");

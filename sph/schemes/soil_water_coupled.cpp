@@ -63,6 +63,18 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
                      "force gauges are not measured in the soil-water mode yet; remove them");
   eos_ = {p.density, p.sound_speed, p.tait_gamma};
   elastic_ = physics::elastic_moduli(p.young, p.poisson);
+  // An option of the soil phase: Drucker-Prager on the effective stress (PHI, COHESION, PSI,
+  // TCUT), so that a liquefied soil (sigma' = 0, no strength) regains its strength as its
+  // excess pore pressure drains.
+  plastic_ = p.friction_angle > 0 || p.cohesion > 0;
+  if (plastic_) {
+    try {
+      dp_ = physics::make_drucker_prager(p.young, p.poisson, p.friction_angle, p.cohesion,
+                                         p.dilatancy_angle, p.tension_cutoff);
+    } catch (const std::invalid_argument& e) {
+      throw InputError({"2.dat", 0, "PHI"}, e.what());
+    }
+  }
   av_soil_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
   av_water_ = {p.artificial_viscosity, 0.0, 0.01, h_};
   // The drag takes g as the unit of the hydraulic conductivity k: the scene's gravity, or
@@ -98,11 +110,15 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
           (gamma_ref_ > 0 ? ", decaying as E / (1 + gamma / " + term_number(gamma_ref_) +
                                 ") (Hardin and Drnevich 1972)"
                           : std::string()) +
+          (plastic_ ? ", Drucker-Prager on the effective stress (2.86-2.91), phi " +
+                          term_number(p_.friction_angle) + " deg, c " + term_number(p_.cohesion) +
+                          " Pa, psi " + term_number(p_.dilatancy_angle) + " deg"
+                    : std::string()) +
           ", Jaumann rate, continuity (2.55) of (1 - n) rho_s",
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s: backward Euler after each half kick (conjugate gradients), equal and opposite impulses",
+          term_number(p_.permeability) + " m/s between both phases' Shepard averages at the soil points: backward Euler after each half kick (conjugate gradients), momentum to round-off",
       "velocity Verlet (2.121-2.124)"};
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
@@ -286,7 +302,10 @@ void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
             : elastic_;
     Stress s1 = physics::jaumann_step(s0, L_[i], dt, physics::RotationScheme::Strang,
                                       [&](const Stress& a, const Strain& de) {
-                                        return physics::linear_elastic_update(el, a, de);
+                                        if (!plastic_) return physics::linear_elastic_update(el, a, de);
+                                        physics::DruckerPrager m = dp_;
+                                        m.elastic = el;
+                                        return physics::drucker_prager_update(m, a, de).stress;
                                       });
     if (!physics::finite(s1)) s1 = s0;
     physics::store_stress(st, i, s1);
@@ -376,28 +395,10 @@ physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
     volume_[i] = phase_[i] == kSoil ? s.m[i] / rho_s_[i] : s.m[i] / std::max(s.rho[i], 1e-300);
     inverse_mass_[i] = 1.0 / s.m[i];
   }
-  // Where the kernel is cut (a floor, the free surface of a saturated layer) both phases'
-  // sums fall short together, and the drag would be weak there by the same share: each
-  // particle's pairs are divided by N_i = min(1, max(S_other, S_own)), S_other the other
-  // phase's kernel sum at i and S_own its own phase's (walls left out of both). N_i is 1
-  // inside the mixture; at a soil face in free water the water outside keeps its taper
-  // (S_own = 1) and the saturated soil at the face needs none (S_other = 1). The pair takes
-  // the geometric mean, so its impulses stay equal and opposite.
-  scaled_volume_.resize(n);
-  for (int i = 0; i < n; ++i) {
-    scaled_volume_[i] = volume_[i];
-    if (phase_[i] == kWall) continue;
-    double other = 0.0, own = volume_[i] * all_.W0;
-    for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k)
-      other += volume_[cross_.j[k]] * cross_.W[k];
-    const neighbors::PairListOf<V>& pl = phase_[i] == kWater ? water_ : soil_;
-    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k)
-      if (phase_[pl.j[k]] != kWall) own += volume_[pl.j[k]] * pl.W[k];
-    const double N = std::clamp(std::max(other, own), 0.5, 1.0);
-    scaled_volume_[i] = volume_[i] / std::sqrt(N);
-  }
-  return physics::apply_biot_drag(cross_, soil_mask_, inverse_mass_, scaled_volume_, drag_, dt,
-                                  s.v, drag_work_);
+  // The relative velocity's relaxation rate, C (1 / (n rho_w) + 1 / ((1 - n) rho_s)).
+  const double lambda = drag_ * (1.0 / (p_.porosity * p_.density) + 1.0 / rho_soil_wall_);
+  return physics::apply_biot_drag(cross_, water_, soil_, phase_, inverse_mass_, volume_, drag_,
+                                  lambda * dt, dt, s.v, drag_work_);
 }
 
 template <int D>

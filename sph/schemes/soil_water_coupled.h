@@ -21,9 +21,10 @@
 //
 // Step: velocity Verlet for both phases (as the solid scheme), each half kick followed by the
 // drag over that half step, by backward Euler (physics/drag_biot.h): the kick's forces and
-// the drag balance exactly at a steady seepage, so the Darcy flux is right at any step. Each
-// soil-water pair passes equal and opposite impulses: momentum is kept to round-off, and no
-// permeability bounds the step: at k -> 0 the phases move together, as they should.
+// the drag balance exactly at a steady seepage, so the Darcy flux is right at any step. The
+// drag acts between the two phases' Shepard averages at the soil points, so phases moving
+// together feel none; its impulses sum to zero (momentum to round-off), and no permeability
+// bounds the step: at k -> 0 the phases move together, as they should.
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/body_force.h"
 #include "sph/physics/drag_biot.h"
+#include "sph/physics/drucker_prager.h"
 #include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/linear_elastic.h"
@@ -81,6 +83,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   physics::BodyForceOf<D> body_;
   physics::TaitEOS eos_;
   physics::ElasticModuli elastic_;
+  bool plastic_ = false;        // the skeleton yields by Drucker-Prager on the effective stress
+  physics::DruckerPrager dp_;
   physics::MonaghanViscosity av_soil_, av_water_;
   double drag_ = 0.0;           // n^2 rho_w g / k
   V head_water_, head_soil_;    // the head gradient's pull per unit mass of each phase
@@ -96,7 +100,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
-  std::vector<double> c_, drho_, volume_, scaled_volume_, inverse_mass_, diffusion_;
+  std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
   bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;
