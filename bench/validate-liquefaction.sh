@@ -11,7 +11,7 @@ check_case "$V" shaking-table-hamada 0.05 "$B/validate_liquefaction" tilted-laye
   "$OUT/shaking-table-hamada" --hamada
 echo "== liquefied-block: kinetic energy history (book 6.2.2: flow significant for 3 s, at rest by 6 s)"
 check_case "$V" liquefied-block - "$B/validate_soil" rest "$OUT/liquefied-block"
-for s in soil-water-rest soil-water-drag consolidation-terzaghi darcy-seepage liquefied-block-coupled; do ensure_run "$B" "$OUT" $s; done
+for s in soil-water-rest soil-water-drag consolidation-terzaghi darcy-seepage liquefied-block-coupled embankment-sweden; do ensure_run "$B" "$OUT" $s; done
 echo "== soil-water-rest: effective stress against the buoyant weight, water pressure against hydrostatic"
 check_case "$V" soil-water-rest 0.02 "$B/validate_liquefaction" submerged "$OUT/soil-water-rest"
 echo "== soil-water-drag: relative velocity against exp(-lambda t) (eqs. 6.6-6.7)"
@@ -22,3 +22,5 @@ echo "== darcy-seepage: the Darcy flux n (v_w - v_s) against k i, the soil's she
 check_case "$V" darcy-seepage 0.02 "$B/validate_liquefaction" darcy "$OUT/darcy-seepage"
 echo "== liquefied-block-coupled: soil and water fronts (book 6.2.3: the water runs ahead)"
 check_case "$V" liquefied-block-coupled - "$B/validate_liquefaction" fronts "$OUT/liquefied-block-coupled"
+echo "== embankment-sweden: soil and water fronts (book 6.4: the field runout, about 60 m to the riverbed at x = 91 m)"
+check_case "$V" embankment-sweden - "$B/validate_liquefaction" fronts "$OUT/embankment-sweden"

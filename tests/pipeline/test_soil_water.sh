@@ -5,6 +5,7 @@
 #    vertical stress within 2 % RMS of the buoyant weight (1 - n)(rho_s - rho_w) g (H_s - y)
 #    (the issue's bound; measured 0.05 %), the water pressure within 3 % of rho_w g (H_w - y)
 #    (1.0 %), and no drift: both phases below 0.1 % of sqrt(g H) (2e-6 and 5e-4 m/s);
+#  - the same layer with a Drucker-Prager skeleton (phi 35 deg) stays at rest within 2 %;
 #  - the drag of eqs. 6.6-6.7 on a free block (data/soil-water-drag, 0.3 s): the relative
 #    velocity within 2 % of exp(-lambda t) (0.044 %);
 #  - Terzaghi's self-weight consolidation (data/consolidation-terzaghi, 2 s, T_v to 1.3): over
@@ -34,6 +35,15 @@ run_scene "$B" "$S/data/soil-water-rest/scene.txt" "$W/rest" || fail "rest: $(ta
 awk '$1 == "effective_stress_rms" && $4 > 0.02 {print "rest: effective stress more than 2 % off"; exit 1}
      $1 == "water_pressure_rms" && $4 > 0.03 {print "rest: water pressure more than 3 % off"; exit 1}
      ($1 == "soil_speed_max" || $1 == "water_speed_max") && $4 > 0.001 {print "rest: " $1 " drifts"; exit 1}' "$W/rest.txt"
+
+# The same layer with a Drucker-Prager skeleton (phi 35 deg: its K0 state lies inside the cone)
+# stays at rest with the same stresses.
+run_scene "$B" "$S/data/soil-water-rest/scene.txt" "$W/restdp" friction_angle=35 ||
+  fail "rest, Drucker-Prager: $(tail -1 "$W/restdp/dlsph.log")"
+grep -q "Drucker-Prager on the effective stress" "$W/restdp/dlsph.log" || fail "the term list lacks Drucker-Prager"
+"$B/validate_liquefaction" submerged "$W/restdp" | tee "$W/restdp.txt" | tail -4
+awk '$1 == "effective_stress_rms" && $4 > 0.02 {print "rest, Drucker-Prager: effective stress more than 2 % off"; exit 1}
+     $1 == "soil_speed_max" && $4 > 0.001 {print "rest, Drucker-Prager: the soil drifts"; exit 1}' "$W/restdp.txt"
 
 run_scene "$B" "$S/data/soil-water-drag/scene.txt" "$W/drag" || fail "drag: $(tail -1 "$W/drag/dlsph.log")"
 "$B/validate_liquefaction" drag "$W/drag" --max-error 0.02 | tail -2
