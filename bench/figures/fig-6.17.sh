@@ -8,4 +8,4 @@ D=$(dirname "$0")
 ensure_run "$B" "$OUT" embankment-sweden
 phase_frames "$OUT/embankment-sweden/MOVE.MGF" "$OUT/embankment-sweden" 0 20 40 60 80 100
 configurations "$FIG/fig-6.17.png" "Fig. 6.17: liquefied embankment, Sweden 1983 (geosph NNB=3, 0.5 m; section approximated)" \
-  "$OUT/embankment-sweden" "-22:93" "-2:8" "3,2" 0 20 40 60 80 100
+  "$OUT/embankment-sweden" "-62:93" "-2:8" "6,1" 0 20 40 60 80 100
