@@ -118,7 +118,7 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s between both phases' Shepard averages at the soil points: backward Euler after each half kick (conjugate gradients), momentum to round-off",
+          term_number(p_.permeability) + " m/s between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
       "velocity Verlet (2.121-2.124)"};
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
@@ -387,7 +387,8 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
 }
 
 template <int D>
-physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
+physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt, long step,
+                                                     double time) {
   const int n = s.size();
   volume_.resize(n);
   inverse_mass_.resize(n);
@@ -397,14 +398,9 @@ physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt) {
   }
   // The relative velocity's relaxation rate, C (1 / (n rho_w) + 1 / ((1 - n) rho_s)).
   const double lambda = drag_ * (1.0 / (p_.porosity * p_.density) + 1.0 / rho_soil_wall_);
-  return physics::apply_biot_drag(cross_, water_, soil_, phase_, inverse_mass_, volume_, drag_,
-                                  lambda * dt, dt, s.v, drag_work_);
-}
-
-template <int D>
-physics::DragSolve SoilWaterCoupledOf<D>::drag_step(Particles& s, double dt, long step, double time) {
   try {
-    return apply_drag(s, dt);
+    return physics::apply_biot_drag(cross_, water_, soil_, phase_, inverse_mass_, volume_, drag_,
+                                    lambda * dt, dt, s.v, drag_work_);
   } catch (const std::runtime_error& e) {
     throw NumericalError(step, time + dt, -1, e.what());
   }
@@ -418,7 +414,7 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   g_ = body_.at(time + dt);
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
-  const physics::DragSolve first = drag_step(s, 0.5 * dt, step, time);
+  const physics::DragSolve first = apply_drag(s, 0.5 * dt, step, time);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kWall) {
       s.x[i] += s.v[i] * dt;
@@ -436,9 +432,8 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   accelerations(s);
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
-  const physics::DragSolve second = drag_step(s, 0.5 * dt, step, time);
-  report.implicit_iterations = first.iterations + second.iterations;
-  report.solver_iterations = report.implicit_iterations;
+  const physics::DragSolve second = apply_drag(s, 0.5 * dt, step, time);
+  report.solver_iterations = first.iterations + second.iterations;
   report.solver_residual = std::max(first.residual, second.residual);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWall) continue;

@@ -72,9 +72,9 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   void update_densities(Particles& s, double dt);
   void update_soil_stress(Particles& s, double dt);
   void accelerations(Particles& s);
-  // The implicit drag over dt; returns the solver's iterations (report).
-  physics::DragSolve apply_drag(Particles& s, double dt);
-  physics::DragSolve drag_step(Particles& s, double dt, long step, double time);
+  // The implicit drag over dt; returns the solver's iterations (report); a solve that does
+  // not converge stops the run with the step.
+  physics::DragSolve apply_drag(Particles& s, double dt, long step, double time);
 
   Parameters p_;
   kernels::Kernel<D> kernel_;
