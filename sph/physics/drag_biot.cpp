@@ -1,6 +1,7 @@
 #include "sph/physics/drag_biot.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,7 +16,6 @@ struct DragFactor {
   Eigen::SparseMatrix<double> A;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::VectorXd b, x;
 };
 
 namespace {
@@ -30,6 +30,37 @@ constexpr int kRefactor = 6;
 // drag is stiff: lambda dt above this (the embankment of 6.4: 25-25000; 6.2.3: 1.4-14).
 constexpr double kFactorFrom = 20.0;
 }  // namespace
+
+// z = A^-1 r with A = P^T L D L^T P, the kept factorisation, for all the components at once:
+// one pass over L for each sweep (Eigen's solve runs them one component after the other).
+// Eigen's LDL^T keeps the strictly lower part of the unit L (its rows below each column).
+template <class V>
+void solve_factored(const DragFactor& f, const std::vector<V>& r, std::vector<V>& z,
+                    std::vector<V>& y) {
+  const int n = static_cast<int>(r.size());
+  const Eigen::SparseMatrix<double>& L = f.ldlt.matrixL().nestedExpression();
+  assert(L.isCompressed());
+  const int* P = f.ldlt.permutationP().indices().data();
+  const int* Pinv = f.ldlt.permutationPinv().indices().data();
+  const auto& D = f.ldlt.vectorD();
+  const int* start = L.outerIndexPtr();
+  const int* row = L.innerIndexPtr();
+  const double* val = L.valuePtr();
+  y.resize(n);
+  for (int i = 0; i < n; ++i) y[P[i]] = r[i];
+  for (int j = 0; j < n; ++j) {   // L (unit lower, by columns)
+    const V yj = y[j];
+    for (int k = start[j]; k < start[j + 1]; ++k) y[row[k]] -= yj * val[k];
+  }
+  for (int j = 0; j < n; ++j) y[j] = y[j] / D[j];
+  for (int j = n - 1; j >= 0; --j) {   // L^T (unit upper: column j of L is row j of L^T)
+    V yj = y[j];
+    for (int k = start[j]; k < start[j + 1]; ++k) yj -= y[row[k]] * val[k];
+    y[j] = yj;
+  }
+  z.resize(n);
+  for (int i = 0; i < n; ++i) z[Pinv[i]] = y[i];
+}
 
 template <class V>
 DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
@@ -66,44 +97,89 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
     w.s_other[p] = sx;
     w.phi[p] = sx > 0 ? 0.5 * std::min(1.0, sx / so) : 0.0;   // half: both phases' points
   }
-  // K u. First the relative velocity at every point p of either phase,
-  //   delta_p = theta v~own(p) + (1 - theta) u_p - v~other(p),
-  // then each particle's share of the points around it (gathers, no atomics).
-  auto apply_K = [&](const std::vector<V>& u, std::vector<V>& Ku) {
+  // The stencils of K, made once per solve. Row p of B: delta_p = sum_k B_pk u_k,
+  //   delta_p = theta v~own(p) + (1 - theta) u_p - v~other(p);
+  // row i of B^T carries each point's weight: (B^T)_ip = V_p phi_p B_pi, so that
+  // K u = C B^T (B u) is two passes over stored coefficients (gathers, no atomics). Both rows
+  // of a particle have room for itself, its own phase's neighbours and the other phase's.
+  w.row_start.resize(n + 1);
+  w.row_start[0] = 0;
+  for (int i = 0; i < n; ++i) {
+    const neighbors::PairListOf<V>& ol = own_list(i);
+    const int room = active(i) ? 1 + (ol.offset[i + 1] - ol.offset[i]) +
+                                     (cross.offset[i + 1] - cross.offset[i])
+                               : 0;
+    w.row_start[i + 1] = w.row_start[i] + room;
+  }
+  const std::size_t room = static_cast<std::size_t>(w.row_start[n]);
+  w.b_col.resize(room);
+  w.b_val.resize(room);
+  w.bt_col.resize(room);
+  w.bt_val.resize(room);
+  w.b_count.resize(n);
+  w.bt_count.resize(n);
+  w.diag.resize(n);
+  const double hc = dt * coefficient;
 #pragma omp parallel for schedule(static) if (parallel)
-    for (int p = 0; p < n; ++p) {
-      if (!active(p) || w.phi[p] <= 0) {
-        w.delta[p] = V{};
-        continue;
-      }
+  for (int p = 0; p < n; ++p) {
+    int c = 0;
+    if (active(p) && w.phi[p] > 0) {
+      int* col = w.b_col.data() + w.row_start[p];
+      double* val = w.b_val.data() + w.row_start[p];
       const neighbors::PairListOf<V>& ol = own_list(p);
-      V ao = u[p] * (vol[p] * W0), ax;
-      for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k)
-        if (phase[ol.j[k]] == phase[p]) ao += u[ol.j[k]] * (vol[ol.j[k]] * ol.W[k]);
-      for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k)
-        ax += u[cross.j[k]] * (vol[cross.j[k]] * cross.W[k]);
-      w.delta[p] = ao * (theta / w.s_own[p]) + u[p] * own - ax / w.s_other[p];
-    }
-#pragma omp parallel for schedule(static) if (parallel)
-    for (int i = 0; i < n; ++i) {
-      if (!active(i)) {
-        Ku[i] = V{};
-        continue;
+      const double so = theta / w.s_own[p], sx = 1.0 / w.s_other[p];
+      col[c] = p, val[c++] = vol[p] * W0 * so + own;
+      for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k) {
+        const int j = ol.j[k];
+        if (phase[j] == phase[p]) col[c] = j, val[c++] = vol[j] * ol.W[k] * so;
       }
-      // d delta_p / d u_i: theta V_i W_pi / S_own(p) (+ 1 - theta at p = i) at the points of
-      // i's phase, -V_i W_pi / S_other(p) at the other phase's.
+      for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k)
+        col[c] = cross.j[k], val[c++] = -vol[cross.j[k]] * cross.W[k] * sx;
+    }
+    w.b_count[p] = c;
+  }
+  // B^T, and the Jacobi preconditioner m_i + dt C sum_p V_p phi_p B_pi^2 from it.
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int i = 0; i < n; ++i) {
+    int c = 0;
+    double d = 0.0;
+    if (active(i)) {
+      int* col = w.bt_col.data() + w.row_start[i];
+      double* val = w.bt_val.data() + w.row_start[i];
       const neighbors::PairListOf<V>& ol = own_list(i);
-      V g = w.delta[i] * (vol[i] * w.phi[i] * (theta * vol[i] * W0 / w.s_own[i] + own));
+      auto add = [&](int p, double b) {
+        const double bt = vol[p] * w.phi[p] * b;
+        col[c] = p, val[c++] = bt;
+        d += bt * b;
+      };
+      if (w.phi[i] > 0) add(i, theta * vol[i] * W0 / w.s_own[i] + own);
       for (int k = ol.offset[i]; k < ol.offset[i + 1]; ++k) {
         const int p = ol.j[k];
-        if (phase[p] != phase[i] || w.phi[p] <= 0) continue;
-        g += w.delta[p] * (vol[p] * w.phi[p] * theta * vol[i] * ol.W[k] / w.s_own[p]);
+        if (phase[p] == phase[i] && w.phi[p] > 0) add(p, theta * vol[i] * ol.W[k] / w.s_own[p]);
       }
       for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
         const int p = cross.j[k];
-        if (w.phi[p] <= 0) continue;
-        g -= w.delta[p] * (vol[p] * w.phi[p] * vol[i] * cross.W[k] / w.s_other[p]);
+        if (w.phi[p] > 0) add(p, -vol[i] * cross.W[k] / w.s_other[p]);
       }
+    }
+    w.bt_count[i] = c;
+    w.diag[i] = 1.0 / im[i] + hc * d;
+  }
+  auto apply_K = [&](const std::vector<V>& u, std::vector<V>& Ku) {
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int p = 0; p < n; ++p) {
+      const int* col = w.b_col.data() + w.row_start[p];
+      const double* val = w.b_val.data() + w.row_start[p];
+      V d{};
+      for (int k = 0; k < w.b_count[p]; ++k) d += u[col[k]] * val[k];
+      w.delta[p] = d;
+    }
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int i = 0; i < n; ++i) {
+      const int* col = w.bt_col.data() + w.row_start[i];
+      const double* val = w.bt_val.data() + w.row_start[i];
+      V g{};
+      for (int k = 0; k < w.bt_count[i]; ++k) g += w.delta[col[k]] * val[k];
       Ku[i] = g * coefficient;
     }
   };
@@ -113,51 +189,19 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   w.z.resize(n);
   w.p.resize(n);
   w.q.resize(n);
-  w.diag.resize(n);
-  // The Jacobi preconditioner: m_i + dt C sum_p V_p phi_p (d delta_p / d u_i)^2.
-  const double hc = dt * coefficient;
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int i = 0; i < n; ++i) {
-    double d = 0.0;
-    if (active(i)) {
-      const neighbors::PairListOf<V>& ol = own_list(i);
-      const double self = theta * vol[i] * W0 / w.s_own[i] + own;
-      d = vol[i] * w.phi[i] * self * self;
-      for (int k = ol.offset[i]; k < ol.offset[i + 1]; ++k) {
-        const int p = ol.j[k];
-        if (phase[p] != phase[i] || w.phi[p] <= 0) continue;
-        const double b = theta * vol[i] * ol.W[k] / w.s_own[p];
-        d += vol[p] * w.phi[p] * b * b;
-      }
-      for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
-        const int p = cross.j[k];
-        if (w.phi[p] <= 0) continue;
-        const double a = vol[i] * cross.W[k] / w.s_other[p];
-        d += vol[p] * w.phi[p] * a * a;
-      }
-    }
-    w.diag[i] = 1.0 / im[i] + hc * d;
-  }
   // 2D: the factorised preconditioner, assembled point by point from delta_p's stencil.
   auto factorise = [&]() {
     if (!w.factor) w.factor = std::make_shared<DragFactor>();
     DragFactor& f = *w.factor;
     f.triplets.clear();
-    std::vector<std::pair<int, double>> st;
     for (int i = 0; i < n; ++i) f.triplets.emplace_back(i, i, 1.0 / im[i]);
     for (int p = 0; p < n; ++p) {
-      if (!active(p) || w.phi[p] <= 0) continue;
-      st.clear();
-      const neighbors::PairListOf<V>& ol = own_list(p);
-      st.emplace_back(p, theta * vol[p] * W0 / w.s_own[p] + own);
-      for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k)
-        if (phase[ol.j[k]] == phase[p]) st.emplace_back(ol.j[k], theta * vol[ol.j[k]] * ol.W[k] / w.s_own[p]);
-      for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k)
-        st.emplace_back(cross.j[k], -vol[cross.j[k]] * cross.W[k] / w.s_other[p]);
+      const int* col = w.b_col.data() + w.row_start[p];
+      const double* val = w.b_val.data() + w.row_start[p];
       const double c = hc * vol[p] * w.phi[p];
-      for (const auto& a : st)
-        for (const auto& b : st)
-          if (a.first >= b.first) f.triplets.emplace_back(a.first, b.first, c * a.second * b.second);
+      for (int a = 0; a < w.b_count[p]; ++a)
+        for (int b = 0; b < w.b_count[p]; ++b)
+          if (col[a] >= col[b]) f.triplets.emplace_back(col[a], col[b], c * val[a] * val[b]);
     }
     f.A.resize(n, n);
     f.A.setFromTriplets(f.triplets.begin(), f.triplets.end());
@@ -173,13 +217,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   // z = P^-1 r: the kept factorisation per component, or the diagonal.
   auto precondition = [&]() {
     if (factored) {
-      DragFactor& f = *w.factor;
-      f.b.resize(n);
-      for (int c = 0; c < V::kDim; ++c) {
-        for (int i = 0; i < n; ++i) f.b[i] = w.r[i][c];
-        f.x = f.ldlt.solve(f.b);
-        for (int i = 0; i < n; ++i) w.z[i][c] = f.x[i];
-      }
+      solve_factored(*w.factor, w.r, w.z, w.y);
     } else {
       for (int i = 0; i < n; ++i) w.z[i] = w.r[i] / w.diag[i];
     }

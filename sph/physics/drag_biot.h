@@ -63,7 +63,12 @@ template <class V>
 struct BiotDragWork {
   std::vector<V> u, r, z, p, q, delta, Ku;
   std::vector<V> change;   // u - v of the last solve: the next one's warm start
+  std::vector<V> y;        // the factorisation's sweeps
   std::vector<double> diag, s_own, s_other, phi;
+  // The stencils of B (delta = B u) and of its weighted transpose, row i from row_start[i],
+  // b_count[i] / bt_count[i] entries long.
+  std::vector<int> row_start, b_count, bt_count, b_col, bt_col;
+  std::vector<double> b_val, bt_val;
   // 2D: a factorisation of an earlier M + dt K, used while it keeps the iterations few and
   // made again when it does not (or when the particles change).
   std::shared_ptr<DragFactor> factor;

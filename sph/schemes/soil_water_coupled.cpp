@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -219,6 +220,10 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   m_soil_wall_ = walls ? wall_mass * rho_soil_wall_ / p_.density : 0.0;
   if (eos_.c0 <= 0) eos_.c0 = physics::reference_sound_speed(s, g_);
   c_.assign(n, 0.0);
+  // The soil's artificial viscosity keeps the wave speed of the initial modulus. With the
+  // decayed one it all but vanishes: the block of 6.2.3 then reached the far wall in 1 s with
+  // its soil ahead of the water (measured), where the book's test flows for 3 s with the
+  // water ahead.
   for (int i = 0; i < n; ++i) c_[i] = phase_[i] == kSoil ? c_soil_ : eos_.c0;
   v_prescribed_ = s.v;
   verlet_.invalidate();
@@ -234,18 +239,32 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
 }
 
 template <int D>
+double SoilWaterCoupledOf<D>::soil_wave_speed(double gamma) const {
+  return gamma_ref_ > 0 ? c_soil_ / std::sqrt(1.0 + gamma / gamma_ref_) : c_soil_;
+}
+
+template <int D>
 StepBound SoilWaterCoupledOf<D>::stable_step(const Particles& s) const {
   double vmax = 0.0;
-  for (int i = 0; i < s.size(); ++i)
-    if (!s.is_boundary(i)) vmax = std::max(vmax, norm(s.v[i]));
+  // The skeleton's wave speed at its stiffest particle: with the modulus decay the increment's
+  // modulus is E / (1 + gamma / gamma_r), so the least strained soil particle bounds the step
+  // (the full modulus until every soil particle has strained).
+  double gamma_min = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < s.size(); ++i) {
+    if (s.is_boundary(i)) continue;
+    vmax = std::max(vmax, norm(s.v[i]));
+    if (phase_[i] == kSoil) gamma_min = std::min(gamma_min, s.stress.plastic_strain[i]);
+  }
+  const double c_soil = std::isfinite(gamma_min) ? soil_wave_speed(gamma_min) : c_soil_;
   BoundInput in;
   in.h = h_;
-  in.signal_speed = std::max(eos_.c0, c_soil_) + vmax;
+  in.signal_speed = std::max(eos_.c0, c_soil) + vmax;
   in.acceleration = std::max(body_.largest(), max_acc_);
   in.explicit_viscosity = false;
   StepBound b = time_step_bound(in);
   if (b.limit.rfind("CFL", 0) == 0)
-    b.limit = c_soil_ > eos_.c0 ? "soil elastic wave CFL 0.4 h/(c + |v|)"
+    b.limit = c_soil > eos_.c0 ? (c_soil < c_soil_ ? "soil elastic wave CFL 0.4 h/(c + |v|), decayed modulus"
+                                                   : "soil elastic wave CFL 0.4 h/(c + |v|)")
                                 : "water sound speed CFL 0.4 h/(c0 + |v|)";
   return b;
 }

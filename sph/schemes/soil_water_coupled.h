@@ -72,6 +72,9 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   void update_densities(Particles& s, double dt);
   void update_soil_stress(Particles& s, double dt);
   void accelerations(Particles& s);
+  // The skeleton's P-wave speed at the modulus of accumulated shear strain gamma (the step's
+  // bound follows the decayed modulus).
+  double soil_wave_speed(double gamma) const;
   // The implicit drag over dt; returns the solver's iterations (report); a solve that does
   // not converge stops the run with the step.
   physics::DragSolve apply_drag(Particles& s, double dt, long step, double time);
@@ -90,7 +93,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   V head_water_, head_soil_;    // the head gradient's pull per unit mass of each phase
   neighbors::PeriodicX period_;
   double gamma_ref_ = 0.0;      // modulus decay (0: none)
-  double c_soil_ = 0.0;         // P-wave speed of the skeleton [m/s]
+  double c_soil_ = 0.0;         // P-wave speed of the skeleton at its initial modulus [m/s]
   double max_acc_ = 0.0;
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
   neighbors::VerletListOf<V> verlet_;

@@ -1,0 +1,81 @@
+// The soil-water coupled scheme (NNB = 3): its stable step follows the skeleton's decayed
+// modulus (book 6.2.3: "the elastic module decayed").
+#include "sph/schemes/soil_water_coupled.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "sph/geometry/discretize.h"
+#include "sph/io/scene_file.h"
+#include "sph/model/build_scheme.h"
+#include "sph/model/initial_state.h"
+
+namespace {
+
+struct Built {
+  sph::Parameters p;
+  sph::ParticleSet s;
+};
+
+// A saturated block, water and soil on the same lattice, in a box; `extra` adds scene lines.
+Built saturated_block(const std::string& extra) {
+  const std::string text =
+      "mode soil-water\ndensity 1000\nsoil_density 2650\nporosity 0.4\npermeability 1e-4\n"
+      "young 1e7\npoisson 0.3\nspacing 0.01\nsteps 1\ndt 1e-5\ngravity 0 -9.8\n" + extra +
+      "\nboundary box layers 3\n 0 0.2\n 0 0\n 0.2 0\n 0.2 0.2\nend\n"
+      "material 1 water\n 0 0\n 0.1 0\n 0.1 0.1\n 0 0.1\nend\n"
+      "material 2 sand\n 0 0\n 0.1 0\n 0.1 0.1\n 0 0.1\nend\n";
+  sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", text));
+  Built b{d.params, d.particles};
+  sph::model::initial_state(b.s, b.p);
+  return b;
+}
+
+// 0.4 h / (c + |v|) at rest.
+double cfl(const Built& b, double c) { return 0.4 * b.p.smoothing_length / c; }
+
+}  // namespace
+
+TEST(SoilWaterCoupled, StableStepFollowsTheDecayedModulus) {
+  Built b = saturated_block("shear_strain_reference 1e-6");
+  auto scheme = sph::model::build_scheme(b.p);
+  scheme->prepare(b.s, 0.0);
+  // The skeleton's P-wave speed at E: sqrt((K + 4 G / 3) / ((1 - n) rho_s)).
+  const double E = 1e7, nu = 0.3, rho = 0.6 * 2650.0;
+  const double c_full = std::sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho);
+  const sph::schemes::StepBound at_rest = scheme->stable_step(b.s);
+  EXPECT_NEAR(at_rest.dt, cfl(b, c_full), 1e-9 * at_rest.dt) << at_rest.limit;
+  EXPECT_NE(at_rest.limit.find("soil elastic wave"), std::string::npos) << at_rest.limit;
+
+  // Every soil particle strained to gamma = 3e-5: the modulus is E / 31, the speed c / sqrt(31).
+  int last_soil = -1;
+  for (int i = 0; i < b.s.size(); ++i)
+    if (!b.s.is_boundary(i) && b.s.pmat[i] == 2) b.s.stress.plastic_strain[i] = 3e-5, last_soil = i;
+  ASSERT_GE(last_soil, 0);
+  const sph::schemes::StepBound strained = scheme->stable_step(b.s);
+  EXPECT_NEAR(strained.dt, cfl(b, c_full / std::sqrt(31.0)), 1e-9 * strained.dt) << strained.limit;
+  EXPECT_NE(strained.limit.find("decayed modulus"), std::string::npos) << strained.limit;
+
+  // One particle still at its initial modulus bounds the step as before.
+  b.s.stress.plastic_strain[last_soil] = 0.0;
+  EXPECT_NEAR(scheme->stable_step(b.s).dt, at_rest.dt, 1e-12);
+
+  // Strained far (gamma = 0.1): the water's sound speed bounds the step, never more.
+  for (int i = 0; i < b.s.size(); ++i)
+    if (!b.s.is_boundary(i) && b.s.pmat[i] == 2) b.s.stress.plastic_strain[i] = 0.1;
+  const sph::schemes::StepBound soft = scheme->stable_step(b.s);
+  EXPECT_NE(soft.limit.find("water sound speed"), std::string::npos) << soft.limit;
+  EXPECT_GT(soft.dt, 4 * at_rest.dt);
+}
+
+TEST(SoilWaterCoupled, WithoutDecayTheModulusBoundsTheStepWhateverTheStrain) {
+  Built b = saturated_block("");
+  auto scheme = sph::model::build_scheme(b.p);
+  scheme->prepare(b.s, 0.0);
+  const sph::schemes::StepBound at_rest = scheme->stable_step(b.s);
+  for (int i = 0; i < b.s.size(); ++i)
+    if (!b.s.is_boundary(i) && b.s.pmat[i] == 2) b.s.stress.plastic_strain[i] = 0.1;
+  EXPECT_EQ(scheme->stable_step(b.s).dt, at_rest.dt);
+}
