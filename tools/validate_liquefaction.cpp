@@ -424,8 +424,9 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   const double cv = sph::analysis::consolidation_coefficient(par.permeability, gamma_w, e_oed, n, k_w);
   const double gamma_b = (1 - n) * (par.soil_density - par.density) * g;
   const sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  // The excess pore pressure is the run's own output (physics/excess_pore_pressure.h).
   const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
-            cy = move.require("y"), cp = move.require("p");
+            cy = move.require("y"), cpex = move.require("pex");
   // The layer from the first frame; the judged region is the middle half of its width.
   std::map<int, double> y0;
   double top = -1e300, bed = 1e300, xa = 1e300, xb = -1e300;
@@ -446,9 +447,6 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   double err_s = 0, err_u = 0;
   for (const auto& b : move.blocks()) {
     const double T = cv * b.time / (H * H);
-    double wtop = -1e300;
-    for (const auto& r : b.rows)
-      if (r[cpm] == 1 && r[cx] > xm0 && r[cx] < xm1) wtop = std::max(wtop, r[cy] + 0.5 * dx);
     double settle = 0.0, u2 = 0.0;
     int ntop = 0, nu2 = 0;
     for (const auto& r : b.rows) {
@@ -457,7 +455,7 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
       if (it == y0.end()) continue;
       if (it->second > top - dx) settle += it->second - r[cy], ++ntop;
       const double z = (top - it->second) / H;   // initial depth below the surface, over H
-      const double u = r[cp] - gamma_w * (wtop - r[cy]);
+      const double u = r[cpex];
       const double ref = gamma_b * H * sph::analysis::terzaghi_excess_self_weight(z, T);
       u2 += (u - ref) * (u - ref);
       ++nu2;

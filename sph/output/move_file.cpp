@@ -20,6 +20,8 @@ MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& proven
   if (mode_has_stress(mode))
     columns += dimension == 3 ? " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] epsp[-]"
                               : " sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]";
+  // The soil-water mode adds the excess pore pressure (physics/excess_pore_pressure.h).
+  if (mode == Mode::SoilWater) columns += " pex[Pa]";
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     frames_ = copy_before_step(path, columns, resume_step, os);
@@ -59,6 +61,10 @@ void MoveFile::write_frame(const ParticleSetOf<D>& s, long step, double time) {
       else
         len = std::snprintf(buf, sizeof buf, " %.6g %.6g %.6g %.6g %.6g", t.sxx[i], t.syy[i],
                             t.szz[i], t.sxy[i], t.plastic_strain[i]);
+      os.write(buf, len);
+    }
+    if (!s.pex.empty()) {
+      len = std::snprintf(buf, sizeof buf, " %.6g", s.pex[i]);
       os.write(buf, len);
     }
     os.put('\n');

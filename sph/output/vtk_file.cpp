@@ -150,7 +150,7 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   os << "<?xml version=\"1.0\"?>\n"
      << "<!-- geosph particle snapshot, mode " << mode_name(mode_) << ", " << D
      << "D, step " << step << ". Units: Points [m], velocity [m/s], rho [kg/m3], p sxx syy szz"
-     << " sxy (sxz syz in 3D) [Pa], epsp [-], TimeValue [s] -->\n"
+     << " sxy (sxz syz in 3D) pex [Pa], epsp [-], TimeValue [s] -->\n"
      << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\""
      << " header_type=\"UInt32\">\n"
      << "  <UnstructuredGrid>\n";
@@ -195,6 +195,8 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
     data_array(os, "Float64", "epsp", 1,
                scalars(n, [&](int i) { return st.plastic_strain[i]; }));
   }
+  if (!s.pex.empty())
+    data_array(os, "Float64", "pex", 1, scalars(n, [&](int i) { return s.pex[i]; }));
   os << "      </PointData>\n";
 
   os << "      <Points>\n";

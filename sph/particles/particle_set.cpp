@@ -31,6 +31,7 @@ void ParticleSetOf<D>::allocate_state(Mode mode) {
     p.assign(n, 0.0);
     free_surface.assign(n, 0);
   }
+  if (mode == Mode::SoilWater) pex.assign(n, 0.0);
   if (mode_has_stress(mode)) {
     StressFields& s = stress;
     for (auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy, &s.plastic_strain})
@@ -74,6 +75,7 @@ int ParticleSetOf<D>::remove(const std::vector<char>& gone) {
   compact(rho, gone);
   compact(p, gone);
   compact(free_surface, gone);
+  compact(pex, gone);
   // The carried acceleration belongs to the set before the removal: the scheme computes it
   // again from the particles that stay.
   a.clear();
@@ -88,7 +90,7 @@ template <int D>
 std::size_t ParticleSetOf<D>::bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   std::size_t total = b(id) + b(pmat) + b(pnbf) + b(layer) + b(gauge) + b(x) + b(v) +
-                      b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface) + b(a);
+                      b(normal) + b(x0) + b(m) + b(rho) + b(p) + b(free_surface) + b(pex) + b(a);
   const StressFields& s = stress;
   for (const auto* f : {&s.sxx, &s.syy, &s.szz, &s.sxy, &s.exx, &s.eyy, &s.exy,
                         &s.plastic_strain, &s.pc, &s.void_ratio, &s.sxz, &s.syz, &s.ezz,

@@ -45,6 +45,9 @@ struct ParticleSetOf {
   // Hydrodynamic modes
   std::vector<double> p;          // pressure [Pa]
   std::vector<char> free_surface; // eq. 2.115 flag
+  // Soil-water mode: the excess pore pressure u_e (physics/excess_pore_pressure.h), an output
+  // made from the state before each frame [Pa]
+  std::vector<double> pex;
   // Elasto-plastic modes
   StressFields stress;
   bool stress_allocated = false;

@@ -11,6 +11,7 @@
 #include "sph/physics/density_diffusion_molteni2009.h"
 #include "sph/physics/drag_biot.h"
 #include "sph/physics/mixture_porosity.h"
+#include "sph/physics/excess_pore_pressure.h"
 #include "sph/physics/solid_boundary.h"
 #include "sph/physics/stress_divergence.h"
 #include "sph/physics/stress_fields.h"
@@ -184,6 +185,7 @@ void SoilWaterCoupledOf<D>::phase_views(const Particles& s) {
 template <int D>
 void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   g_ = body_.at(time);
+  time_ = time;
   if (!s.has_pressure() || !s.has_stress())
     throw std::logic_error("soil-water scheme needs the pressure and the stress fields");
   const int n = s.size();
@@ -431,6 +433,7 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   const int n = s.size();
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("soil-water scheme: prepare first");
   g_ = body_.at(time + dt);
+  time_ = time + dt;
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
   const physics::DragSolve first = apply_drag(s, 0.5 * dt, step, time);
@@ -489,6 +492,16 @@ void SoilWaterCoupledOf<D>::prepare_output(Particles& s) {
       sum += water_.W[k] * s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
     }
     s.free_surface[i] = sum < p_.free_surface_beta;
+  }
+  // The excess pore pressure under the water's free surface, hydrostatic along the frame's
+  // gravity (turned by the tilt; the shaking table's acceleration is not static).
+  if (s.pex.size() == static_cast<std::size_t>(n)) {
+    fluid_.assign(n, 0);
+    for (int i = 0; i < n; ++i) fluid_[i] = phase_[i] != kWall;
+    V gravity = g_;
+    gravity[0] += body_.base_acceleration(time_);
+    physics::excess_pore_pressure<D>(s.x, s.p, water_mask_, fluid_, gravity, p_.density,
+                                     p_.spacing, s.pex);
   }
 }
 

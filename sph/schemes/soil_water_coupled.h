@@ -95,11 +95,12 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   double gamma_ref_ = 0.0;      // modulus decay (0: none)
   double c_soil_ = 0.0;         // P-wave speed of the skeleton at its initial modulus [m/s]
   double max_acc_ = 0.0;
+  double time_ = 0.0;           // the time of the state (the last step's end)
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> all_, water_, soil_, cross_;
   std::vector<char> phase_;     // 0 wall, 1 water, 2 soil
-  std::vector<char> water_mask_, soil_mask_, wall_mask_;
+  std::vector<char> water_mask_, soil_mask_, wall_mask_, fluid_;
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
