@@ -489,7 +489,6 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
                           "with a head gradient (HEADGRAD)");
   const double n = par.porosity, i = par.head_gradient, dx = par.spacing;
   const double gk = std::hypot(par.gx, par.gy) > 0 ? std::hypot(par.gx, par.gy) : 9.81;
-  const double q_exact = par.permeability * i;
   const double G = par.young / (2 * (1 + par.poisson));
   const double f = par.density * gk * i;   // the seepage force per unit volume
   const sph::io::ColumnTable move(dir + "/MOVE.MGF");
@@ -503,14 +502,29 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
   std::map<int, double> last_x, unwrapped, x_start;
   std::map<int, int> phase;
   double bed = 1e300, top = -1e300;
+  // Soil layers (materials 2, 3, ...): each one's height range, for its own flux.
+  std::map<int, std::pair<double, double>> layer;
   for (const auto& r : frames.front().rows) {
     const int id = static_cast<int>(r[cid]);
-    if (r[cpm] != 1 && r[cpm] != 2) continue;
+    if (r[cpm] < 1) continue;
     phase[id] = static_cast<int>(r[cpm]);
     last_x[id] = unwrapped[id] = x_start[id] = r[cx];
-    if (r[cpm] == 2) bed = std::min(bed, r[cy] - 0.5 * dx), top = std::max(top, r[cy] + 0.5 * dx);
+    if (r[cpm] >= 2) {
+      bed = std::min(bed, r[cy] - 0.5 * dx), top = std::max(top, r[cy] + 0.5 * dx);
+      auto ins = layer.try_emplace(static_cast<int>(r[cpm]), r[cy] - 0.5 * dx, r[cy] + 0.5 * dx);
+      ins.first->second.first = std::min(ins.first->second.first, r[cy] - 0.5 * dx);
+      ins.first->second.second = std::max(ins.first->second.second, r[cy] + 0.5 * dx);
+    }
   }
   const double H = top - bed;
+  // Layers side by side along the flow: the column's flux is the thickness-weighted mean k.
+  double k_mean = par.permeability;
+  if (!par.material_permeability.empty()) {
+    double kh = 0.0;
+    for (const auto& [m, range] : layer) kh += par.permeability_of(m) * (range.second - range.first);
+    k_mean = kh / H;
+  }
+  const double q_exact = k_mean * i;
   const int rows = std::max(1, static_cast<int>(std::lround(H / dx)));
   std::map<int, double> y0;
   for (const auto& r : frames.front().rows) y0[static_cast<int>(r[cid])] = r[cy];
@@ -583,7 +597,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       // mean flux k (i - <dv_w/dt> / g): the column still rings (its shear wave), and the
       // window's mean acceleration is the change of the water's mean velocity over it.
       const double accel = (vw / nw - vw_from) / (b.time - t_from);
-      const double q_ref = par.permeability * (i - accel / gk);
+      const double q_ref = k_mean * (i - accel / gk);
       const double err = std::abs(q - q_ref) / q_exact;
       const double qi = n * ((swi / std::max(1, nwi) - xwi_from) - (ssi / std::max(1, nsi) - xsi_from)) /
                         (b.time - t_from);
@@ -591,12 +605,13 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
                   "k (i - a / g) = %.6g m/s\n", accel, q_ref);
       std::printf("# darcy %s: k %.4g m/s, i %.4g, n %.3g: Darcy flux k i = %.5g m/s, seepage speed "
                   "k i / n = %.5g m/s; window %.4g .. %.4g s\n",
-                  dir.c_str(), par.permeability, i, n, q_exact, q_exact / n, t_from, b.time);
+                  dir.c_str(), k_mean, i, n, q_exact, q_exact / n, t_from, b.time);
       std::printf("# soil %.4g m deep, G %.5g Pa, seepage force gamma_w i = %.5g N/m3: u(H) = %.5g m\n",
                   H, G, f, f * H * H / (2 * G));
       std::printf("# columns: height[m] u_sph[m] u_exact[m] q_sph[m/s]\n");
       const double u_top = f * H * H / (2 * G);
       double e2 = 0;
+      std::map<int, std::pair<double, int>> layer_flux;   // material: sum of row fluxes, rows
       for (int j = 0; j < rows; ++j) {
         const double y = (j + 0.5) * dx;
         const double exact = f * (H * y - 0.5 * y * y) / G;
@@ -605,6 +620,10 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
         const double qr = n * ((flux_to_w[j] - flux_from_w[j]) - (flux_to_s[j] - flux_from_s[j])) /
                           (b.time - t_from);
         std::printf("%.4g %.5g %.5g %.5g\n", y, u, exact, qr);
+        // A layer's interior rows: a kernel support from its faces.
+        for (const auto& [m, range] : layer)
+          if (bed + y > range.first + edge && bed + y < range.second - edge)
+            layer_flux[m].first += qr, ++layer_flux[m].second;
       }
       std::printf("# columns: measure value reference relative_error\n");
       std::printf("darcy_flux %.6g %.6g %.5f\n", q, q_ref, err);
@@ -612,6 +631,14 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       std::printf("darcy_flux_against_k_i %.6g %.6g %.5f\n", q, q_exact, std::abs(q - q_exact) / q_exact);
       std::printf("soil_shear_rms %.5g %.5g %.5f\n", std::sqrt(e2 / rows), u_top,
                   std::sqrt(e2 / rows) / u_top);
+      if (!par.material_permeability.empty())
+        for (const auto& [m, acc] : layer_flux) {
+          if (acc.second == 0) continue;
+          const double km = par.permeability_of(m), qm = acc.first / acc.second;
+          const double refm = km * (i - accel / gk);
+          std::printf("darcy_flux_material_%d %.6g %.6g %.5f\n", m, qm, refm,
+                      std::abs(qm - refm) / (km * i));
+        }
       return verdict(err, bound);
     }
   }

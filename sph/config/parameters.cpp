@@ -1,6 +1,7 @@
 #include "sph/config/parameters.h"
 
 #include <cmath>
+#include <set>
 #include <sstream>
 
 #include "sph/kernels/kernels.h"
@@ -231,6 +232,18 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     }
     need(finite, "SHAKE", "every row must be finite");
     need(ordered, "SHAKE", "the record's times must increase");
+  }
+  if (!p.material_permeability.empty()) {
+    need(p.mode == Mode::SoilWater, "PERMK", "a material's own permeability is for the soil-water mode (NNB 3)");
+    std::set<int> seen;
+    for (const Parameters::MaterialPermeability& e : p.material_permeability) {
+      need(e.material >= 2, "PERMK",
+           "material " + std::to_string(e.material) + ": the soil materials are 2, 3, ... (1 is the water)");
+      need(e.k > 0 && std::isfinite(e.k), "PERMK",
+           "material " + std::to_string(e.material) + ": the permeability must be positive [m/s]");
+      need(seen.insert(e.material).second, "PERMK",
+           "material " + std::to_string(e.material) + " is given twice");
+    }
   }
   if (p.shake_amplitude != 0) {
     need(p.shake_frequency > 0, "SHAKEF", "must be positive when SHAKEA is given");

@@ -56,6 +56,20 @@ struct Parameters {
   // shake_start and values [m/s2], linear between rows, none outside them; empty: no record.
   std::vector<double> shake_record_t, shake_record_a;
 
+  // Soil-water: the soil materials (2, 3, ...) with a permeability of their own (2.dat rows
+  // 'M PERMK k', scene 'material M NAME permeability K'); the others take PERM.
+  struct MaterialPermeability {
+    int material = 2;
+    double k = 0.0;   // [m/s]
+  };
+  std::vector<MaterialPermeability> material_permeability;
+  // The permeability of soil material m.
+  double permeability_of(int m) const {
+    for (const MaterialPermeability& e : material_permeability)
+      if (e.material == m) return e.k;
+    return permeability;
+  }
+
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115
   // Also free where div r < this (Lee et al. 2008; D inside, about D/2 on the surface); 0: the

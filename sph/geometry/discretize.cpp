@@ -50,17 +50,19 @@ Discretization discretize(const Scene& sc) {
   // lattice point; a lattice point inside two contours (farther than round-off from the edge
   // of the earlier one) is an overlap, refused with both lines. In the soil-water mode
   // (book 6.2.3: "water and soil particles could occupy the same positions") material 1 is
-  // the water and material 2 the soil, and a water contour may overlap a soil one.
+  // the water and materials 2, 3, ... the soil (layers, each with its own permeability), and
+  // a water contour may overlap a soil one.
   const bool phases = sc.params.mode == Mode::SoilWater;
   for (const MaterialSpec& m : sc.materials) {
-    if (phases && m.id != 1 && m.id != 2)
-      throw sph::InputError({sc.path, m.line, "material"},
-                            "the soil-water mode has two materials: 1, the water, and 2, the soil");
+    if (m.permeability > 0 && (!phases || m.id < 2))
+      throw sph::InputError({sc.path, m.line, "permeability"},
+                            phases ? "a permeability belongs to a soil material (2, 3, ...), not to the water"
+                                   : "a material's permeability is for the soil-water mode");
     int count = 0;
     for (const Vec2& p : fill_lattice(m.contour, dx)) {
       for (const MaterialSpec& earlier : sc.materials) {
         if (&earlier == &m) break;
-        if (phases && earlier.id != m.id) continue;   // water in the soil's pores
+        if (phases && (earlier.id == 1) != (m.id == 1)) continue;   // water in the soil's pores
         if (contains(earlier.contour, p) && distance_to_edge(earlier.contour, p) > 1e-9 * dx)
           throw sph::InputError(
               {sc.path, m.line, "material"},
@@ -221,6 +223,21 @@ Discretization discretize(const Scene& sc) {
   p = sc.params;
   p.gauges = gauges;
   p.particle_count = n;
+  // Soil layers with their own permeability (2.dat rows 'M PERMK k').
+  p.material_permeability.clear();
+  for (const MaterialSpec& m : sc.materials) {
+    if (!(m.permeability > 0)) continue;
+    bool known = false;
+    for (const Parameters::MaterialPermeability& e : p.material_permeability)
+      if (e.material == m.id) {
+        if (e.k != m.permeability)
+          throw sph::InputError({sc.path, m.line, "permeability"},
+                                "material " + std::to_string(m.id) +
+                                    " has another permeability on an earlier line");
+        known = true;
+      }
+    if (!known) p.material_permeability.push_back({m.id, m.permeability});
+  }
   p.tracks.clear();
   for (const TrackSpec& t : sc.tracks) {
     if (t.by_id) {

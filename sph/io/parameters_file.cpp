@@ -67,6 +67,15 @@ void write_parameters(const std::string& path, const Parameters& params,
       line(os, tb, "SHAKE", buf);
     }
   }
+  if (!p.material_permeability.empty()) {
+    line(os, std::to_string(p.material_permeability.size()), "NPERMK",
+         "soil materials with their own permeability, rows 'M PERMK k': k [m/s]");
+    char buf[64];
+    for (const Parameters::MaterialPermeability& e : p.material_permeability) {
+      std::snprintf(buf, sizeof buf, "%.17g", e.k);
+      line(os, std::to_string(e.material), "PERMK", buf);
+    }
+  }
   // The end marker: a 2.dat cut short (a full disk, a copy stopped half way) is refused instead
   // of read with its tracks and gauges silently missing.
   line(os, std::to_string(p.particle_count), "END", "end of 2.dat: the particle count again");
@@ -106,7 +115,7 @@ Parameters read_parameters(const std::string& path) {
     const Record& r = recs[k];
     std::string key = key_of(r);
     if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE" || key == "NSHAKE" ||
-        key == "SHAKE" || key == "END")
+        key == "SHAKE" || key == "NPERMK" || key == "PERMK" || key == "END")
       break;
     auto it = by_key.find(key);
     if (it == by_key.end()) file.fail(r, key, "unknown parameter name");
@@ -164,6 +173,22 @@ Parameters read_parameters(const std::string& path) {
       file.require_fields(recs[k], 3, "'t SHAKE a'");
       p.shake_record_t.push_back(file.number(recs[k], 0, "SHAKE t"));
       p.shake_record_a.push_back(file.number(recs[k], 2, "SHAKE a"));
+    }
+  }
+  if (k < recs.size() && key_of(recs[k]) == "NPERMK") {
+    const long n = file.integer(recs[k], 0, "NPERMK");
+    if (n < 1) file.fail(recs[k], "NPERMK", "must be at least 1 (leave the line out for none)");
+    ++k;
+    for (long c = 0; c < n; ++c, ++k) {
+      if (k >= recs.size() || key_of(recs[k]) != "PERMK")
+        throw InputError({path, k < recs.size() ? recs[k].line : 0, "PERMK"},
+                         "NPERMK says " + std::to_string(n) + " rows 'M PERMK k'; row " +
+                             std::to_string(c + 1) + " is not one");
+      file.require_fields(recs[k], 3, "'M PERMK k'");
+      Parameters::MaterialPermeability e;
+      e.material = static_cast<int>(file.integer(recs[k], 0, "PERMK material"));
+      e.k = file.number(recs[k], 2, "PERMK k");
+      p.material_permeability.push_back(e);
     }
   }
   if (k >= recs.size())

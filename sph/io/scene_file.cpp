@@ -179,6 +179,11 @@ Scene parse(const RecordFile& file) {
             m.profile_args[a] = file.number(r, t + 2 + a, "velocity_profile");
           if (!(m.profile_args[1] > 0)) file.fail(r, "velocity_profile", "length must be positive");
           t += 5;
+        } else if (r.tokens[t] == "permeability" && t + 1 < r.tokens.size()) {
+          m.permeability = file.number(r, t + 1, "permeability");
+          if (!(m.permeability > 0) || !std::isfinite(m.permeability))
+            file.fail(r, "permeability", "must be positive [m/s]");
+          ++t;
         } else if (r.tokens[t] == "velocity" && t + 2 < r.tokens.size()) {
           m.velocity = {file.number(r, t + 1, "velocity vx"), file.number(r, t + 2, "velocity vy")};
           t += 2;

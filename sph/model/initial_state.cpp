@@ -80,7 +80,7 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
   const double gmag = norm(g);
   const double por = p.porosity;
   auto is_water = [&](int i) { return s.pmat[i] == 1; };
-  auto is_soil = [&](int i) { return s.pmat[i] == 2; };
+  auto is_soil = [&](int i) { return s.pmat[i] >= 2; };
   // Depths below the water surface and below the soil surface, from one-phase copies.
   ParticleSetOf<D> only = s;
   for (int i = 0; i < n; ++i) only.pmat[i] = is_water(i) ? 1 : 0;

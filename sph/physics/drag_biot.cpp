@@ -68,15 +68,24 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
                           const neighbors::PairListOf<V>& soil_pairs,
                           const std::vector<char>& phase, const std::vector<double>& im,
                           const std::vector<double>& vol, double coefficient, double lambda_dt,
-                          double dt, std::vector<V>& v, BiotDragWork<V>& w) {
+                          double dt, std::vector<V>& v, BiotDragWork<V>& w,
+                          const std::vector<double>* scale) {
   const int n = cross.size();
   DragSolve out;
   if (n == 0 || cross.pairs() == 0) return out;
   const bool parallel = n >= kParallelMinParticles;
   const double W0 = soil_pairs.W0;
-  // The own value's share: (1 - theta)^2 lambda dt = kZeroModeDamping, theta in [0, 1].
-  const double own = std::sqrt(std::min(1.0, kZeroModeDamping / std::max(lambda_dt, 1e-300)));
-  const double theta = 1.0 - own;
+  // The own value's share at each point: (1 - theta)^2 lambda dt = kZeroModeDamping, theta in
+  // [0, 1], lambda dt scaled by the point's factor (a layered soil's k / k_p).
+  auto factor = [&](int p) { return scale ? (*scale)[p] : 1.0; };
+  w.own.resize(n);
+  double largest = 0.0;
+  for (int p = 0; p < n; ++p) {
+    const double ldt = lambda_dt * factor(p);
+    w.own[p] = std::sqrt(std::min(1.0, kZeroModeDamping / std::max(ldt, 1e-300)));
+    largest = std::max(largest, ldt);
+  }
+  const std::vector<double>& own = w.own;
   auto own_list = [&](int i) -> const neighbors::PairListOf<V>& {
     return phase[i] == 2 ? soil_pairs : water_pairs;
   };
@@ -127,8 +136,8 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
       int* col = w.b_col.data() + w.row_start[p];
       double* val = w.b_val.data() + w.row_start[p];
       const neighbors::PairListOf<V>& ol = own_list(p);
-      const double so = theta / w.s_own[p], sx = 1.0 / w.s_other[p];
-      col[c] = p, val[c++] = vol[p] * W0 * so + own;
+      const double so = (1.0 - own[p]) / w.s_own[p], sx = 1.0 / w.s_other[p];
+      col[c] = p, val[c++] = vol[p] * W0 * so + own[p];
       for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k) {
         const int j = ol.j[k];
         if (phase[j] == phase[p]) col[c] = j, val[c++] = vol[j] * ol.W[k] * so;
@@ -148,14 +157,15 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
       double* val = w.bt_val.data() + w.row_start[i];
       const neighbors::PairListOf<V>& ol = own_list(i);
       auto add = [&](int p, double b) {
-        const double bt = vol[p] * w.phi[p] * b;
+        const double bt = vol[p] * w.phi[p] * factor(p) * b;
         col[c] = p, val[c++] = bt;
         d += bt * b;
       };
-      if (w.phi[i] > 0) add(i, theta * vol[i] * W0 / w.s_own[i] + own);
+      if (w.phi[i] > 0) add(i, (1.0 - own[i]) * vol[i] * W0 / w.s_own[i] + own[i]);
       for (int k = ol.offset[i]; k < ol.offset[i + 1]; ++k) {
         const int p = ol.j[k];
-        if (phase[p] == phase[i] && w.phi[p] > 0) add(p, theta * vol[i] * ol.W[k] / w.s_own[p]);
+        if (phase[p] == phase[i] && w.phi[p] > 0)
+          add(p, (1.0 - own[p]) * vol[i] * ol.W[k] / w.s_own[p]);
       }
       for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
         const int p = cross.j[k];
@@ -198,7 +208,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
     for (int p = 0; p < n; ++p) {
       const int* col = w.b_col.data() + w.row_start[p];
       const double* val = w.b_val.data() + w.row_start[p];
-      const double c = hc * vol[p] * w.phi[p];
+      const double c = hc * vol[p] * w.phi[p] * factor(p);
       for (int a = 0; a < w.b_count[p]; ++a)
         for (int b = 0; b < w.b_count[p]; ++b)
           if (col[a] >= col[b]) f.triplets.emplace_back(col[a], col[b], c * val[a] * val[b]);
@@ -212,7 +222,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   };
   bool factored = false;
   if constexpr (V::kDim == 2) {
-    if (lambda_dt > kFactorFrom) factored = w.factor_n == n ? true : factorise();
+    if (largest > kFactorFrom) factored = w.factor_n == n ? true : factorise();
   }
   // z = P^-1 r: the kept factorisation per component, or the diagonal.
   auto precondition = [&]() {
@@ -248,14 +258,14 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
     w.p[i] = w.z[i];
     rz += dot(w.r[i], w.z[i]);
   }
-  const double scale = std::sqrt(std::max(bnorm2, 1e-300));
+  const double b_norm = std::sqrt(std::max(bnorm2, 1e-300));
   int it = 0;
   double res = residual_norm();
-  while (res > kTolerance * scale) {
+  while (res > kTolerance * b_norm) {
     if (++it > kMaxIterations)
       throw std::runtime_error("the implicit Biot drag did not converge in " +
                                std::to_string(kMaxIterations) + " iterations (relative residual " +
-                               std::to_string(res / scale) + ")");
+                               std::to_string(res / b_norm) + ")");
     apply_K(w.p, w.q);
     double pq = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : pq) if (parallel)
@@ -279,7 +289,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
     for (int i = 0; i < n; ++i) w.p[i] = w.z[i] + w.p[i] * beta;
   }
   out.iterations = it;
-  out.residual = res / scale;
+  out.residual = res / b_norm;
   // The kept factorisation has aged: make it again for the next solve.
   if (factored && it > kRefactor) factorise();
   // The impulses of the implicit velocities: -dt K u, summing to zero.
@@ -297,11 +307,13 @@ template DragSolve apply_biot_drag(const neighbors::PairListOf<Vec2>&,
                                    const neighbors::PairListOf<Vec2>&,
                                    const neighbors::PairListOf<Vec2>&, const std::vector<char>&,
                                    const std::vector<double>&, const std::vector<double>&, double,
-                                   double, double, std::vector<Vec2>&, BiotDragWork<Vec2>&);
+                                   double, double, std::vector<Vec2>&, BiotDragWork<Vec2>&,
+                                   const std::vector<double>*);
 template DragSolve apply_biot_drag(const neighbors::PairListOf<Vec3>&,
                                    const neighbors::PairListOf<Vec3>&,
                                    const neighbors::PairListOf<Vec3>&, const std::vector<char>&,
                                    const std::vector<double>&, const std::vector<double>&, double,
-                                   double, double, std::vector<Vec3>&, BiotDragWork<Vec3>&);
+                                   double, double, std::vector<Vec3>&, BiotDragWork<Vec3>&,
+                                   const std::vector<double>*);
 
 }  // namespace sph::physics

@@ -64,7 +64,7 @@ struct BiotDragWork {
   std::vector<V> u, r, z, p, q, delta, Ku;
   std::vector<V> change;   // u - v of the last solve: the next one's warm start
   std::vector<V> y;        // the factorisation's sweeps
-  std::vector<double> diag, s_own, s_other, phi;
+  std::vector<double> diag, s_own, s_other, phi, own;
   // The stencils of B (delta = B u) and of its weighted transpose, row i from row_start[i],
   // b_count[i] / bt_count[i] entries long.
   std::vector<int> row_start, b_count, bt_count, b_col, bt_col;
@@ -80,13 +80,17 @@ struct BiotDragWork {
 // particle's soil neighbours); water_pairs, soil_pairs: each phase's rows of its own (and
 // wall) neighbours, with W0 = W(0); phase: 0 wall, 1 water, 2 soil. inverse_mass: 1 / m
 // (positive); volume: mixture volumes m / rho; lambda_dt: the drag's relaxation rate times
-// dt (it sets theta). Throws std::runtime_error if the solve does not reach its tolerance.
+// dt (it sets theta). scale (optional, one factor per particle): the drag coefficient and
+// lambda at each point times that factor (layered soils: k / k_p, the point's permeability
+// k_p against the coefficient's k). Throws std::runtime_error if the solve does not reach its
+// tolerance.
 template <class V>
 DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
                           const neighbors::PairListOf<V>& water_pairs,
                           const neighbors::PairListOf<V>& soil_pairs,
                           const std::vector<char>& phase, const std::vector<double>& inverse_mass,
                           const std::vector<double>& volume, double coefficient, double lambda_dt,
-                          double dt, std::vector<V>& v, BiotDragWork<V>& work);
+                          double dt, std::vector<V>& v, BiotDragWork<V>& work,
+                          const std::vector<double>* scale = nullptr);
 
 }  // namespace sph::physics

@@ -120,7 +120,7 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
+          term_number(p_.permeability) + " m/s" + permeability_list() + " between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
       "velocity Verlet (2.121-2.124)"};
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
@@ -210,12 +210,12 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
       continue;
     }
     if (s.pmat[i] == 1) phase_[i] = kWater, water_mask_[i] = 1, has_water_ = true;
-    else if (s.pmat[i] == 2) phase_[i] = kSoil, soil_mask_[i] = 1;
+    else if (s.pmat[i] >= 2) phase_[i] = kSoil, soil_mask_[i] = 1;
     else
       throw InputError({"1.dat", 0, "pmat"},
                        "particle " + std::to_string(s.id[i]) + " has material " +
                            std::to_string(s.pmat[i]) +
-                           ": the soil-water mode has 1 (water) and 2 (soil)");
+                           ": the soil-water mode has 1 (water) and 2, 3, ... (soil)");
   }
   // A wall particle weighs a water particle of the lattice (fc); the soil sees it as one of
   // its own, of the skeleton's lattice mass and partial density.
@@ -238,6 +238,15 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
     for (int i = 0; i < n; ++i)
       if (!wall_mask_[i]) acc_[i] = s.a[i];
   }
+}
+
+template <int D>
+std::string SoilWaterCoupledOf<D>::permeability_list() const {
+  std::string t;
+  for (const Parameters::MaterialPermeability& e : p_.material_permeability)
+    t += (t.empty() ? " (material " : ", material ") + std::to_string(e.material) + ": k " +
+         term_number(e.k) + " m/s";
+  return t.empty() ? t : t + ")";
 }
 
 template <int D>
@@ -419,9 +428,29 @@ physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt, lo
   }
   // The relative velocity's relaxation rate, C (1 / (n rho_w) + 1 / ((1 - n) rho_s)).
   const double lambda = drag_ * (1.0 / (p_.porosity * p_.density) + 1.0 / rho_soil_wall_);
+  // Layered soil: the coefficient at each point is C k / k_p, k_p the soil particle's
+  // material's; at a water point the Shepard average of its soil neighbours' k / k_p (their
+  // resistances averaged: the harmonic mean of k).
+  const std::vector<double>* scale = nullptr;
+  if (!p_.material_permeability.empty()) {
+    drag_scale_.assign(n, 1.0);
+    for (int i = 0; i < n; ++i)
+      if (phase_[i] == kSoil) drag_scale_[i] = p_.permeability / p_.permeability_of(s.pmat[i]);
+    for (int i = 0; i < n; ++i) {
+      if (phase_[i] != kWater) continue;
+      double sw = 0.0, ss = 0.0;
+      for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
+        const int j = cross_.j[k];
+        sw += volume_[j] * cross_.W[k];
+        ss += volume_[j] * cross_.W[k] * drag_scale_[j];
+      }
+      if (sw > 0) drag_scale_[i] = ss / sw;
+    }
+    scale = &drag_scale_;
+  }
   try {
     return physics::apply_biot_drag(cross_, water_, soil_, phase_, inverse_mass_, volume_, drag_,
-                                    lambda * dt, dt, s.v, drag_work_);
+                                    lambda * dt, dt, s.v, drag_work_, scale);
   } catch (const std::runtime_error& e) {
     throw NumericalError(step, time + dt, -1, e.what());
   }

@@ -75,6 +75,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   // The skeleton's P-wave speed at the modulus of accumulated shear strain gamma (the step's
   // bound follows the decayed modulus).
   double soil_wave_speed(double gamma) const;
+  // The soil materials' own permeabilities, for the term list ("" when none).
+  std::string permeability_list() const;
   // The implicit drag over dt; returns the solver's iterations (report); a solve that does
   // not converge stops the run with the step.
   physics::DragSolve apply_drag(Particles& s, double dt, long step, double time);
@@ -105,6 +107,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
   std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
+  std::vector<double> drag_scale_;   // layered soil: k / k_p at each point
   bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;

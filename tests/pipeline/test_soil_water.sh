@@ -20,8 +20,10 @@
 #    STEP.DAT of 40 within 1e-7 relative (the Verlet acceleration is carried in the state; the
 #    drag solve's warm start and kept factorisation are not, and its residual is 1e-10);
 #  - `track ... material M` picks the particle of that phase where the phases share positions;
-#  - a porosity out of range, a third material, a track of a material that is not there, and an
-#    overlap outside this mode are refused.
+#  - soil layers with their own permeability: a two-layer permeameter (k 1e-3 and 1e-4 m/s side
+#    by side along the flow) carries each layer's Darcy flux within 2 %;
+#  - a porosity out of range, a permeability on the water, a track of a material that is not
+#    there, and an overlap outside this mode are refused.
 set -eu
 B=$1; S=$2
 . "$S/bench/common.sh"
@@ -54,6 +56,22 @@ run_scene "$B" "$S/data/consolidation-terzaghi/scene.txt" "$W/terz" ||
 awk '$1 == "settlement_error_max" && $2 > 0.05 {print "consolidation: settlement more than 5 % off"; exit 1}
      $1 == "isochrone_error_max" && $2 > 0.05 {print "consolidation: isochrones more than 5 % off"; exit 1}' "$W/terz.txt"
 
+# Two layers side by side along the flow, k 1e-3 below and 1e-4 above (material 3's own):
+# each layer's interior carries its own Darcy flux k_m (i - a/g) within 2 % (measured 0.14 %
+# and 1.4 %).
+awk '/^material 2 soil/ {layers = 1}
+     layers && /^  0.2 0.2$/ {print "  0.2 0.1"; next}
+     layers && /^  0.0 0.2$/ {print "  0.0 0.1"; next}
+     layers && /^end/ {print; print "material 3 silty sand permeability 1e-4\n  0.0 0.1\n  0.2 0.1\n  0.2 0.2\n  0.0 0.2\nend"; layers = 0; next}
+     {sub(/material 2$/, "material 3"); print}' "$S/data/darcy-seepage/scene.txt" > "$W/layered.txt"
+grep -q "^material 3 silty sand permeability 1e-4" "$W/layered.txt" || fail "layered: scene not made"
+run_scene "$B" "$W/layered.txt" "$W/layered" || fail "layered: $(tail -1 "$W/layered/dlsph.log")"
+grep -q "PERMK" "$W/layered/2.dat" || fail "layered: no PERMK row in 2.dat"
+"$B/validate_liquefaction" darcy "$W/layered" | tee "$W/layered.txt" | grep darcy_flux_material
+awk '$1 ~ /^darcy_flux_material_/ {n++; if ($4 > 0.02) {print "layered: " $1 " " $4 " off"; bad = 1}}
+     END {if (n != 2) {print "layered: " n " layers measured, expected 2"; bad = 1}; exit bad}' "$W/layered.txt" ||
+  fail "layered permeameter"
+
 run_scene "$B" "$S/data/darcy-seepage/scene.txt" "$W/darcy" || fail "darcy: $(tail -1 "$W/darcy/dlsph.log")"
 "$B/validate_liquefaction" darcy "$W/darcy" --max-error 0.02 | tail -3 | tee "$W/darcy.txt"
 awk '$1 == "soil_shear_rms" && $4 > 0.10 {print "darcy: soil shear more than 10 % off"; exit 1}' "$W/darcy.txt"
@@ -82,8 +100,8 @@ cp "$S/data/soil-water-rest/scene.txt" "$W/bad.txt"; set_key "$W/bad.txt" porosi
 expect_refusal "porosity 0.99" "field 'porosity'" "$W/bad.txt"
 cp "$S/data/consolidation-terzaghi/scene.txt" "$W/bad.txt"; echo "track x 0.1 0.1 material 3" >> "$W/bad.txt"
 expect_refusal "a track of a missing material" "no particle of material 3" "$W/bad.txt"
-sed 's/^material 2 soil/material 3 soil/' "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
-expect_refusal "a third material" "two materials" "$W/bad.txt"
+sed 's/^material 1 water/material 1 water permeability 1e-3/' "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
+expect_refusal "a permeability on the water" "belongs to a soil material" "$W/bad.txt"
 sed 's/^mode soil-water/mode bingham/; /^soil_density\|^porosity\|^permeability\|^young\|^poisson\|^k0\|^artificial_viscosity/d' \
   "$S/data/soil-water-rest/scene.txt" > "$W/bad.txt"
 expect_refusal "overlap outside the soil-water mode" "overlaps the material contour" "$W/bad.txt"
