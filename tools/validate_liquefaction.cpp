@@ -299,7 +299,7 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   double hw = -1e300, hs = -1e300, bed = 1e300, x0 = 1e300, x1 = -1e300;
   for (const auto& r : first.rows) {
     if (r[cpm] == 1) hw = std::max(hw, r[cy] + 0.5 * dx);
-    if (r[cpm] == 2) {
+    if (r[cpm] >= 2) {
       hs = std::max(hs, r[cy] + 0.5 * dx);
       bed = std::min(bed, r[cy] - 0.5 * dx);
       x0 = std::min(x0, r[cx]);
@@ -318,7 +318,7 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   for (const auto& r : last.rows) {
     const double y = r[cy], x = r[cx];
     const double v = std::hypot(r[cvx], r[cvy]);
-    if (r[cpm] == 2) {
+    if (r[cpm] >= 2) {
       vmax_s = std::max(vmax_s, v);
       if (x < x0 + edge || x > x1 - edge || y > hs - edge) continue;
       const double exact = -gamma_b * (hs - y);
@@ -385,7 +385,7 @@ int drag(const std::string& dir, sph::cli::Parser& cli) {
       ps += m * std::hypot(r[cvx], r[cvy]);
       if (r[cx] < x0 + e || r[cx] > x1 - e || r[cy] < y0 + e || r[cy] > y1 - e) continue;
       if (r[cpm] == 1) vw += r[cvx], ++nw;
-      if (r[cpm] == 2) vs += r[cvx], ++ns;
+      if (r[cpm] >= 2) vs += r[cvx], ++ns;
     }
     if (!nw || !ns) throw sph::InputError({move.path(), 0, "pmat"}, "no interior water or soil");
     const double dv = vw / nw - vs / ns;
@@ -431,7 +431,7 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   std::map<int, double> y0;
   double top = -1e300, bed = 1e300, xa = 1e300, xb = -1e300;
   for (const auto& r : move.blocks().front().rows) {
-    if (r[cpm] != 2) continue;
+    if (r[cpm] < 2) continue;
     y0[static_cast<int>(r[cid])] = r[cy];
     top = std::max(top, r[cy] + 0.5 * dx);
     bed = std::min(bed, r[cy] - 0.5 * dx);
@@ -450,7 +450,7 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
     double settle = 0.0, u2 = 0.0;
     int ntop = 0, nu2 = 0;
     for (const auto& r : b.rows) {
-      if (r[cpm] != 2 || r[cx] < xm0 || r[cx] > xm1) continue;
+      if (r[cpm] < 2 || r[cx] < xm0 || r[cx] > xm1) continue;
       const auto it = y0.find(static_cast<int>(r[cid]));
       if (it == y0.end()) continue;
       if (it->second > top - dx) settle += it->second - r[cy], ++ntop;
@@ -659,7 +659,7 @@ int fronts(const std::string& dir, sph::cli::Parser& cli) {
   for (const auto& b : move.blocks()) {
     s = w = -1e300;
     for (const auto& r : b.rows) {
-      if (r[cpm] == 2) s = std::max(s, r[cx]);
+      if (r[cpm] >= 2) s = std::max(s, r[cx]);
       if (r[cpm] == 1) w = std::max(w, r[cx]);
     }
     if (first) { s0 = s; w0 = w; first = false; }
