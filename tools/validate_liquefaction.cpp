@@ -297,9 +297,13 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   const auto& last = move.blocks().back();
   // Surfaces from the first frame; the side walls from the soil's extent.
   double hw = -1e300, hs = -1e300, bed = 1e300, x0 = 1e300, x1 = -1e300;
+  std::map<int, std::pair<double, double>> layer;   // soil material: its height range
   for (const auto& r : first.rows) {
     if (r[cpm] == 1) hw = std::max(hw, r[cy] + 0.5 * dx);
     if (r[cpm] >= 2) {
+      auto ins = layer.try_emplace(static_cast<int>(r[cpm]), r[cy] - 0.5 * dx, r[cy] + 0.5 * dx);
+      ins.first->second.first = std::min(ins.first->second.first, r[cy] - 0.5 * dx);
+      ins.first->second.second = std::max(ins.first->second.second, r[cy] + 0.5 * dx);
       hs = std::max(hs, r[cy] + 0.5 * dx);
       bed = std::min(bed, r[cy] - 0.5 * dx);
       x0 = std::min(x0, r[cx]);
@@ -309,7 +313,16 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   if (!(hs > bed) || !(hw > bed))
     throw sph::InputError({move.path(), 0, "pmat"}, "needs water (1) and soil (2) particles");
   const double gamma_b = (1 - n) * (par.soil_density - par.density) * g;
-  const double s_max = gamma_b * (hs - bed), p_max = par.density * g * (hw - bed);
+  // The buoyant weight of the soil above height y: one soil, or horizontal layers each of
+  // its own porosity.
+  auto weight_above = [&](double y) {
+    if (par.soil_materials.empty()) return gamma_b * (hs - y);
+    double w = 0.0;
+    for (const auto& [m, range] : layer)
+      w += (1 - par.porosity_of(m)) * std::max(0.0, range.second - std::max(range.first, y));
+    return w * (par.soil_density - par.density) * g;
+  };
+  const double s_max = weight_above(bed), p_max = par.density * g * (hw - bed);
   // The soil more than a kernel support from the side walls and from its surface; the water
   // more than a support below its surface.
   const double edge = 2.4 * par.smoothing_length;
@@ -321,7 +334,7 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
     if (r[cpm] >= 2) {
       vmax_s = std::max(vmax_s, v);
       if (x < x0 + edge || x > x1 - edge || y > hs - edge) continue;
-      const double exact = -gamma_b * (hs - y);
+      const double exact = -weight_above(y);
       es2 += (r[csyy] - exact) * (r[csyy] - exact);
       ++ns;
     } else if (r[cpm] == 1) {
@@ -519,7 +532,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
   const double H = top - bed;
   // Layers side by side along the flow: the column's flux is the thickness-weighted mean k.
   double k_mean = par.permeability;
-  if (!par.material_permeability.empty()) {
+  if (!par.soil_materials.empty()) {
     double kh = 0.0;
     for (const auto& [m, range] : layer) kh += par.permeability_of(m) * (range.second - range.first);
     k_mean = kh / H;
@@ -623,7 +636,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
         // A layer's interior rows: a kernel support from its faces.
         for (const auto& [m, range] : layer)
           if (bed + y > range.first + edge && bed + y < range.second - edge)
-            layer_flux[m].first += qr, ++layer_flux[m].second;
+            layer_flux[m].first += qr / n * par.porosity_of(m), ++layer_flux[m].second;
       }
       std::printf("# columns: measure value reference relative_error\n");
       std::printf("darcy_flux %.6g %.6g %.5f\n", q, q_ref, err);
@@ -631,7 +644,7 @@ int darcy(const std::string& dir, sph::cli::Parser& cli) {
       std::printf("darcy_flux_against_k_i %.6g %.6g %.5f\n", q, q_exact, std::abs(q - q_exact) / q_exact);
       std::printf("soil_shear_rms %.5g %.5g %.5f\n", std::sqrt(e2 / rows), u_top,
                   std::sqrt(e2 / rows) / u_top);
-      if (!par.material_permeability.empty())
+      if (!par.soil_materials.empty())
         for (const auto& [m, acc] : layer_flux) {
           if (acc.second == 0) continue;
           const double km = par.permeability_of(m), qm = acc.first / acc.second;

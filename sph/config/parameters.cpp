@@ -233,16 +233,17 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(finite, "SHAKE", "every row must be finite");
     need(ordered, "SHAKE", "the record's times must increase");
   }
-  if (!p.material_permeability.empty()) {
-    need(p.mode == Mode::SoilWater, "PERMK", "a material's own permeability is for the soil-water mode (NNB 3)");
+  if (!p.soil_materials.empty()) {
+    need(p.mode == Mode::SoilWater, "SOIL", "soil layers are for the soil-water mode (NNB 3)");
     std::set<int> seen;
-    for (const Parameters::MaterialPermeability& e : p.material_permeability) {
-      need(e.material >= 2, "PERMK",
-           "material " + std::to_string(e.material) + ": the soil materials are 2, 3, ... (1 is the water)");
-      need(e.k > 0 && std::isfinite(e.k), "PERMK",
-           "material " + std::to_string(e.material) + ": the permeability must be positive [m/s]");
-      need(seen.insert(e.material).second, "PERMK",
-           "material " + std::to_string(e.material) + " is given twice");
+    for (const Parameters::SoilMaterial& e : p.soil_materials) {
+      const std::string m = "material " + std::to_string(e.material);
+      need(e.material >= 2, "SOIL", m + ": the soil materials are 2, 3, ... (1 is the water)");
+      need(e.porosity >= 0.02 && e.porosity <= 0.98, "SOIL",
+           m + ": the porosity must lie in [0.02, 0.98] (the two phases each need a share of the volume)");
+      need(e.permeability > 0 && std::isfinite(e.permeability), "SOIL",
+           m + ": the permeability must be positive [m/s]");
+      need(seen.insert(e.material).second, "SOIL", m + " is given twice");
     }
   }
   if (p.shake_amplitude != 0) {

@@ -56,17 +56,23 @@ struct Parameters {
   // shake_start and values [m/s2], linear between rows, none outside them; empty: no record.
   std::vector<double> shake_record_t, shake_record_a;
 
-  // Soil-water: the soil materials (2, 3, ...) with a permeability of their own (2.dat rows
-  // 'M PERMK k', scene 'material M NAME permeability K'); the others take PERM.
-  struct MaterialPermeability {
+  // Soil-water: soil layers, the soil materials (2, 3, ...) with a porosity or a permeability
+  // of their own (2.dat rows 'M SOIL n k', scene 'material M NAME [porosity N]
+  // [permeability K]'); the other soil materials take PORO and PERM.
+  struct SoilMaterial {
     int material = 2;
-    double k = 0.0;   // [m/s]
+    double porosity = 0.0;       // n [-]
+    double permeability = 0.0;   // k [m/s]
   };
-  std::vector<MaterialPermeability> material_permeability;
-  // The permeability of soil material m.
+  std::vector<SoilMaterial> soil_materials;
+  double porosity_of(int m) const {
+    for (const SoilMaterial& e : soil_materials)
+      if (e.material == m) return e.porosity;
+    return porosity;
+  }
   double permeability_of(int m) const {
-    for (const MaterialPermeability& e : material_permeability)
-      if (e.material == m) return e.k;
+    for (const SoilMaterial& e : soil_materials)
+      if (e.material == m) return e.permeability;
     return permeability;
   }
 

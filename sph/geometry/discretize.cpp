@@ -54,10 +54,13 @@ Discretization discretize(const Scene& sc) {
   // a water contour may overlap a soil one.
   const bool phases = sc.params.mode == Mode::SoilWater;
   for (const MaterialSpec& m : sc.materials) {
-    if (m.permeability > 0 && (!phases || m.id < 2))
-      throw sph::InputError({sc.path, m.line, "permeability"},
-                            phases ? "a permeability belongs to a soil material (2, 3, ...), not to the water"
-                                   : "a material's permeability is for the soil-water mode");
+    for (const auto& [given, key] : {std::pair{m.porosity > 0, "porosity"},
+                                     std::pair{m.permeability > 0, "permeability"}})
+      if (given && (!phases || m.id < 2))
+        throw sph::InputError({sc.path, m.line, key},
+                              std::string(phases ? "a " : "a material's ") + key +
+                                  (phases ? " belongs to a soil material (2, 3, ...), not to the water"
+                                          : " is for the soil-water mode"));
     int count = 0;
     for (const Vec2& p : fill_lattice(m.contour, dx)) {
       for (const MaterialSpec& earlier : sc.materials) {
@@ -223,20 +226,22 @@ Discretization discretize(const Scene& sc) {
   p = sc.params;
   p.gauges = gauges;
   p.particle_count = n;
-  // Soil layers with their own permeability (2.dat rows 'M PERMK k').
-  p.material_permeability.clear();
+  // Soil layers with a porosity or a permeability of their own (2.dat rows 'M SOIL n k').
+  p.soil_materials.clear();
   for (const MaterialSpec& m : sc.materials) {
-    if (!(m.permeability > 0)) continue;
+    if (!(m.porosity > 0) && !(m.permeability > 0)) continue;
+    const Parameters::SoilMaterial e{m.id, m.porosity > 0 ? m.porosity : p.porosity,
+                                     m.permeability > 0 ? m.permeability : p.permeability};
     bool known = false;
-    for (const Parameters::MaterialPermeability& e : p.material_permeability)
-      if (e.material == m.id) {
-        if (e.k != m.permeability)
-          throw sph::InputError({sc.path, m.line, "permeability"},
+    for (const Parameters::SoilMaterial& k : p.soil_materials)
+      if (k.material == m.id) {
+        if (k.porosity != e.porosity || k.permeability != e.permeability)
+          throw sph::InputError({sc.path, m.line, m.porosity > 0 ? "porosity" : "permeability"},
                                 "material " + std::to_string(m.id) +
-                                    " has another permeability on an earlier line");
+                                    " has other soil values on an earlier line");
         known = true;
       }
-    if (!known) p.material_permeability.push_back({m.id, m.permeability});
+    if (!known) p.soil_materials.push_back(e);
   }
   p.tracks.clear();
   for (const TrackSpec& t : sc.tracks) {

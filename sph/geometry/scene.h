@@ -36,6 +36,7 @@ struct MaterialSpec {
   std::string profile;
   double profile_args[4] = {0, 0, 0, 0};
   bool release = false;         // a release zone of the terrain (its area is reported)
+  double porosity = -1.0;       // soil-water: this soil material's own n [-] (< 0: PORO)
   double permeability = -1.0;   // soil-water: this soil material's own k [m/s] (< 0: PERM)
   int line = 0;
 };

@@ -67,13 +67,13 @@ void write_parameters(const std::string& path, const Parameters& params,
       line(os, tb, "SHAKE", buf);
     }
   }
-  if (!p.material_permeability.empty()) {
-    line(os, std::to_string(p.material_permeability.size()), "NPERMK",
-         "soil materials with their own permeability, rows 'M PERMK k': k [m/s]");
-    char buf[64];
-    for (const Parameters::MaterialPermeability& e : p.material_permeability) {
-      std::snprintf(buf, sizeof buf, "%.17g", e.k);
-      line(os, std::to_string(e.material), "PERMK", buf);
+  if (!p.soil_materials.empty()) {
+    line(os, std::to_string(p.soil_materials.size()), "NSOIL",
+         "soil layers, rows 'M SOIL n k': material M, porosity n [-], permeability k [m/s]");
+    char buf[80];
+    for (const Parameters::SoilMaterial& e : p.soil_materials) {
+      std::snprintf(buf, sizeof buf, "%.17g %.17g", e.porosity, e.permeability);
+      line(os, std::to_string(e.material), "SOIL", buf);
     }
   }
   // The end marker: a 2.dat cut short (a full disk, a copy stopped half way) is refused instead
@@ -115,7 +115,7 @@ Parameters read_parameters(const std::string& path) {
     const Record& r = recs[k];
     std::string key = key_of(r);
     if (key == "NTRACK" || key == "TRACK" || key == "NGAUGE" || key == "GAUGE" || key == "NSHAKE" ||
-        key == "SHAKE" || key == "NPERMK" || key == "PERMK" || key == "END")
+        key == "SHAKE" || key == "NSOIL" || key == "SOIL" || key == "END")
       break;
     auto it = by_key.find(key);
     if (it == by_key.end()) file.fail(r, key, "unknown parameter name");
@@ -161,36 +161,35 @@ Parameters read_parameters(const std::string& path) {
       file.fail(r, "GAUGE", "gauges must be numbered 1, 2, ... in order");
     p.gauges.push_back(label.empty() ? "gauge" + std::to_string(index) : label);
   });
-  if (k < recs.size() && key_of(recs[k]) == "NSHAKE") {
-    const long n = file.integer(recs[k], 0, "NSHAKE");
-    if (n < 2) file.fail(recs[k], "NSHAKE", "a record needs at least two rows");
+  // A count line, then its rows 'value KEY value' (form, for the messages): add(row) each.
+  auto read_rows = [&](const char* count_key, const char* row_key, const char* form,
+                       std::size_t fields, long least, const char* too_few, auto&& add) {
+    if (k >= recs.size() || key_of(recs[k]) != count_key) return;
+    const long n = file.integer(recs[k], 0, count_key);
+    if (n < least) file.fail(recs[k], count_key, too_few);
     ++k;
     for (long c = 0; c < n; ++c, ++k) {
-      if (k >= recs.size() || key_of(recs[k]) != "SHAKE")
-        throw InputError({path, k < recs.size() ? recs[k].line : 0, "SHAKE"},
-                         "NSHAKE says " + std::to_string(n) + " rows 't SHAKE a'; row " +
-                             std::to_string(c + 1) + " is not one");
-      file.require_fields(recs[k], 3, "'t SHAKE a'");
-      p.shake_record_t.push_back(file.number(recs[k], 0, "SHAKE t"));
-      p.shake_record_a.push_back(file.number(recs[k], 2, "SHAKE a"));
+      if (k >= recs.size() || key_of(recs[k]) != row_key)
+        throw InputError({path, k < recs.size() ? recs[k].line : 0, row_key},
+                         std::string(count_key) + " says " + std::to_string(n) + " rows " + form +
+                             "; row " + std::to_string(c + 1) + " is not one");
+      file.require_fields(recs[k], fields, form);
+      add(recs[k]);
     }
-  }
-  if (k < recs.size() && key_of(recs[k]) == "NPERMK") {
-    const long n = file.integer(recs[k], 0, "NPERMK");
-    if (n < 1) file.fail(recs[k], "NPERMK", "must be at least 1 (leave the line out for none)");
-    ++k;
-    for (long c = 0; c < n; ++c, ++k) {
-      if (k >= recs.size() || key_of(recs[k]) != "PERMK")
-        throw InputError({path, k < recs.size() ? recs[k].line : 0, "PERMK"},
-                         "NPERMK says " + std::to_string(n) + " rows 'M PERMK k'; row " +
-                             std::to_string(c + 1) + " is not one");
-      file.require_fields(recs[k], 3, "'M PERMK k'");
-      Parameters::MaterialPermeability e;
-      e.material = static_cast<int>(file.integer(recs[k], 0, "PERMK material"));
-      e.k = file.number(recs[k], 2, "PERMK k");
-      p.material_permeability.push_back(e);
-    }
-  }
+  };
+  read_rows("NSHAKE", "SHAKE", "'t SHAKE a'", 3, 2, "a record needs at least two rows",
+            [&](const Record& r) {
+              p.shake_record_t.push_back(file.number(r, 0, "SHAKE t"));
+              p.shake_record_a.push_back(file.number(r, 2, "SHAKE a"));
+            });
+  read_rows("NSOIL", "SOIL", "'M SOIL n k'", 4, 1, "must be at least 1 (leave the line out for none)",
+            [&](const Record& r) {
+              Parameters::SoilMaterial e;
+              e.material = static_cast<int>(file.integer(r, 0, "SOIL material"));
+              e.porosity = file.number(r, 2, "SOIL n");
+              e.permeability = file.number(r, 3, "SOIL k");
+              p.soil_materials.push_back(e);
+            });
   if (k >= recs.size())
     throw InputError({path, recs.back().line, "END"},
                      "the file ends without its last line 'N END': it was cut short (the lines "

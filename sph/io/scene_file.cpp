@@ -179,6 +179,11 @@ Scene parse(const RecordFile& file) {
             m.profile_args[a] = file.number(r, t + 2 + a, "velocity_profile");
           if (!(m.profile_args[1] > 0)) file.fail(r, "velocity_profile", "length must be positive");
           t += 5;
+        } else if (r.tokens[t] == "porosity" && t + 1 < r.tokens.size()) {
+          m.porosity = file.number(r, t + 1, "porosity");
+          if (!(m.porosity >= 0.02 && m.porosity <= 0.98))
+            file.fail(r, "porosity", "must lie in [0.02, 0.98] (the two phases each need a share of the volume)");
+          ++t;
         } else if (r.tokens[t] == "permeability" && t + 1 < r.tokens.size()) {
           m.permeability = file.number(r, t + 1, "permeability");
           if (!(m.permeability > 0) || !std::isfinite(m.permeability))

@@ -40,6 +40,33 @@ Columns columns_across(Vec3 down, double dx) {
   return {{}, e1, e2, dx};
 }
 
+// Soil layers: at each member particle, the sum of w_j dx over the members above it in its
+// column across gravity, and half of its own (the weight of the column above its centre, with
+// w_j a unit weight).
+template <int D>
+std::vector<double> column_weight_above(const ParticleSetOf<D>& s, Vec<D> g, double dx,
+                                        const std::vector<char>& member,
+                                        const std::vector<double>& w) {
+  const int n = s.size();
+  std::vector<double> out(n, 0.0);
+  const double gn = norm(g);
+  if (gn == 0.0) return out;
+  const Vec<D> down = g / gn;
+  const Columns cols = columns_across(down, dx);
+  std::map<Column, std::vector<std::pair<double, int>>> column;
+  for (int i = 0; i < n; ++i)
+    if (member[i]) column[cols.of(s.x[i])].push_back({-dot(s.x[i], down), i});
+  for (auto& [key, list] : column) {
+    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    double above = 0.0;
+    for (const auto& [z, i] : list) {
+      out[i] = above + 0.5 * w[i] * dx;
+      above += w[i] * dx;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 template <int D>
@@ -81,6 +108,10 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
   const double por = p.porosity;
   auto is_water = [&](int i) { return s.pmat[i] == 1; };
   auto is_soil = [&](int i) { return s.pmat[i] >= 2; };
+  // Soil layers (materials with their own porosity): the weights of the columns above are
+  // summed particle by particle; a single soil keeps the closed forms below.
+  const bool layered = !p.soil_materials.empty();
+  auto por_of = [&](int i) { return layered ? p.porosity_of(s.pmat[i]) : por; };
   // Depths below the water surface and below the soil surface, from one-phase copies.
   ParticleSetOf<D> only = s;
   for (int i = 0; i < n; ++i) only.pmat[i] = is_water(i) ? 1 : 0;
@@ -106,7 +137,33 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
   // EXCESS 1: the pore water carries the soil's buoyant weight, (1 - n)(rho_s - rho_w) g times
   // the depth below the soil's surface (the water of the soil's columns, below its surface).
   std::vector<double> excess(n, 0.0);
-  if (p.excess_pore_pressure) {
+  std::vector<char> soil_member;
+  if (layered) {
+    soil_member.assign(n, 0);
+    for (int i = 0; i < n; ++i) soil_member[i] = is_soil(i);
+  }
+  if (p.excess_pore_pressure && layered) {
+    // Each layer's buoyant unit weight (1 - n_m)(rho_s - rho_w) g over the column above.
+    std::vector<double> w(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      if (is_soil(i)) w[i] = (1 - por_of(i)) * (p.soil_density - p.density) * gmag;
+    excess = column_weight_above<D>(s, g, p.spacing, soil_member, w);
+    for (int i = 0; i < n; ++i) {
+      if (!is_water(i)) continue;
+      // A water particle: its nearest soil neighbour's, carried to its own depth.
+      int best = -1;
+      double bestr = 1e300;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        if (!is_soil(j) || pairs.r[k] >= bestr) continue;
+        bestr = pairs.r[k];
+        best = j;
+      }
+      excess[i] = 0.0;
+      if (best >= 0 && bestr <= 0.5 * p.spacing)
+        excess[i] = std::max(0.0, excess[best] + w[best] * dot(s.x[i] - s.x[best], g / std::max(gmag, 1e-300)));
+    }
+  } else if (p.excess_pore_pressure) {
     const double gb = (1 - por) * (p.soil_density - p.density) * gmag;
     for (int i = 0; i < n; ++i) {
       if (is_soil(i)) excess[i] = gb * ds[i];
@@ -124,15 +181,26 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
   }
   physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};
   if (eos.c0 <= 0) eos.c0 = physics::reference_sound_speed<D>(s, g);
+  // Layers with K0: the effective vertical stress is the column's weight above, dry above the
+  // water surface and buoyant below.
+  std::vector<double> sv_layered;
+  if (layered && p.k0 > 0) {
+    std::vector<double> w(n, 0.0);
+    for (int i = 0; i < n; ++i)
+      if (is_soil(i)) w[i] = (1 - por_of(i)) * gmag * (p.soil_density - (dws[i] > 0 ? p.density : 0.0));
+    sv_layered = column_weight_above<D>(s, g, p.spacing, soil_member, w);
+  }
   const double m_soil = (1 - por) * p.soil_density / n0;
   rep.mass = p.density / n0;   // a water particle outside the soil
   for (int i = 0; i < n; ++i) {
     if (is_soil(i)) {
-      s.m[i] = m_soil;
-      s.rho[i] = (1 - por) * p.soil_density;
+      const double ni = por_of(i);
+      s.m[i] = layered ? (1 - ni) * p.soil_density / n0 : m_soil;
+      s.rho[i] = (1 - ni) * p.soil_density;
       s.p[i] = p.density * gmag * dws[i] + excess[i];
       if (p.k0 > 0) {
-        const double sv = -gmag * (1 - por) * (p.soil_density * ds[i] - p.density * std::min(dws[i], ds[i]));
+        const double sv = layered ? -sv_layered[i]
+                                  : -gmag * (1 - por) * (p.soil_density * ds[i] - p.density * std::min(dws[i], ds[i]));
         StressFields& st = s.stress;
         if constexpr (D == 2) {
           st.syy[i] = sv;
@@ -144,11 +212,14 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
         rep.max_pressure = std::max(rep.max_pressure, std::abs(sv));
       }
     } else if (is_water(i)) {
-      double support = 0.0;   // the soil's kernel sum around the water particle
+      double support = 0.0, weighted = 0.0;   // the soil's kernel sums around the water particle
       for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
-        if (is_soil(pairs.j[k])) support += pairs.W[k] / n0;
+        if (is_soil(pairs.j[k])) {
+          support += pairs.W[k] / n0;
+          weighted += por_of(pairs.j[k]) * pairs.W[k] / n0;
+        }
       // As the scheme reads it (physics/mixture_porosity.h), the soil at its porosity n.
-      const double nloc = physics::mixture_porosity(support, por * support);
+      const double nloc = physics::mixture_porosity(support, layered ? weighted : por * support);
       s.m[i] = p.density * nloc / n0;
       s.p[i] = p.density * gmag * dw[i] + excess[i];
       s.rho[i] = nloc * physics::tait_density(eos, s.p[i]);

@@ -93,7 +93,13 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
   }
   gamma_ref_ = p.shear_strain_reference;
   rho_soil_wall_ = (1 - p.porosity) * p.soil_density;
-  c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / rho_soil_wall_);
+  // Soil layers: the step's bound takes the lightest skeleton (the largest porosity).
+  n_min_ = n_max_ = p.porosity;
+  for (const Parameters::SoilMaterial& e : p.soil_materials) {
+    n_min_ = std::min(n_min_, e.porosity);
+    n_max_ = std::max(n_max_, e.porosity);
+  }
+  c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / ((1 - n_max_) * p.soil_density));
 }
 
 template <int D>
@@ -120,7 +126,7 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
           term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s" + permeability_list() + " between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
+          term_number(p_.permeability) + " m/s" + soil_layers_text() + " between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
       "velocity Verlet (2.121-2.124)"};
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
@@ -165,7 +171,7 @@ void SoilWaterCoupledOf<D>::phase_views(const Particles& s) {
         support += Vj * cross_.W[k];
         weighted += Vj * nj * cross_.W[k];
       }
-      nloc_[i] = std::max(physics::mixture_porosity(support, weighted), 0.5 * p_.porosity);
+      nloc_[i] = std::max(physics::mixture_porosity(support, weighted), 0.5 * n_min_);
       rho_w_[i] = s.rho[i] / nloc_[i];
     } else if (phase_[i] == kWall) {
       rho_w_[i] = std::max(s.rho[i], 1e-3 * p_.density);
@@ -227,6 +233,9 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   // its soil ahead of the water (measured), where the book's test flows for 3 s with the
   // water ahead.
   for (int i = 0; i < n; ++i) c_[i] = phase_[i] == kSoil ? c_soil_ : eos_.c0;
+  if (!p_.soil_materials.empty())   // each layer's skeleton at its own partial density
+    for (int i = 0; i < n; ++i)
+      if (phase_[i] == kSoil) c_[i] *= std::sqrt((1 - n_max_) / (1 - p_.porosity_of(s.pmat[i])));
   v_prescribed_ = s.v;
   verlet_.invalidate();
   build_pairs(s);
@@ -241,11 +250,11 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
 }
 
 template <int D>
-std::string SoilWaterCoupledOf<D>::permeability_list() const {
+std::string SoilWaterCoupledOf<D>::soil_layers_text() const {
   std::string t;
-  for (const Parameters::MaterialPermeability& e : p_.material_permeability)
-    t += (t.empty() ? " (material " : ", material ") + std::to_string(e.material) + ": k " +
-         term_number(e.k) + " m/s";
+  for (const Parameters::SoilMaterial& e : p_.soil_materials)
+    t += (t.empty() ? " (material " : ", material ") + std::to_string(e.material) + ": n " +
+         term_number(e.porosity) + ", k " + term_number(e.permeability) + " m/s";
   return t.empty() ? t : t + ")";
 }
 
@@ -428,14 +437,17 @@ physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt, lo
   }
   // The relative velocity's relaxation rate, C (1 / (n rho_w) + 1 / ((1 - n) rho_s)).
   const double lambda = drag_ * (1.0 / (p_.porosity * p_.density) + 1.0 / rho_soil_wall_);
-  // Layered soil: the coefficient at each point is C k / k_p, k_p the soil particle's
-  // material's; at a water point the Shepard average of its soil neighbours' k / k_p (their
-  // resistances averaged: the harmonic mean of k).
+  // Soil layers: the coefficient at each point is C (n_p / n)^2 k / k_p, n_p and k_p the soil
+  // particle's material's; at a water point the Shepard average of its soil neighbours' factors
+  // (their resistances averaged: the harmonic mean of k).
   const std::vector<double>* scale = nullptr;
-  if (!p_.material_permeability.empty()) {
+  if (!p_.soil_materials.empty()) {
     drag_scale_.assign(n, 1.0);
     for (int i = 0; i < n; ++i)
-      if (phase_[i] == kSoil) drag_scale_[i] = p_.permeability / p_.permeability_of(s.pmat[i]);
+      if (phase_[i] == kSoil) {
+        const double r = p_.porosity_of(s.pmat[i]) / p_.porosity;
+        drag_scale_[i] = r * r * p_.permeability / p_.permeability_of(s.pmat[i]);
+      }
     for (int i = 0; i < n; ++i) {
       if (phase_[i] != kWater) continue;
       double sw = 0.0, ss = 0.0;

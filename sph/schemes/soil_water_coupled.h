@@ -75,8 +75,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   // The skeleton's P-wave speed at the modulus of accumulated shear strain gamma (the step's
   // bound follows the decayed modulus).
   double soil_wave_speed(double gamma) const;
-  // The soil materials' own permeabilities, for the term list ("" when none).
-  std::string permeability_list() const;
+  // The soil layers' own porosities and permeabilities, for the term list ("" when none).
+  std::string soil_layers_text() const;
   // The implicit drag over dt; returns the solver's iterations (report); a solve that does
   // not converge stops the run with the step.
   physics::DragSolve apply_drag(Particles& s, double dt, long step, double time);
@@ -96,6 +96,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   neighbors::PeriodicX period_;
   double gamma_ref_ = 0.0;      // modulus decay (0: none)
   double c_soil_ = 0.0;         // P-wave speed of the skeleton at its initial modulus [m/s]
+  double n_min_ = 0.0, n_max_ = 0.0;   // the soil's least and largest porosity (layers)
   double max_acc_ = 0.0;
   double time_ = 0.0;           // the time of the state (the last step's end)
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them

@@ -22,6 +22,8 @@
 #  - `track ... material M` picks the particle of that phase where the phases share positions;
 #  - soil layers with their own permeability: a two-layer permeameter (k 1e-3 and 1e-4 m/s side
 #    by side along the flow) carries each layer's Darcy flux within 2 %;
+#  - soil layers with their own porosity at rest under water (n 0.4 and 0.5): the effective
+#    stress within 2 % of the layered buoyant weight, no drift;
 #  - a porosity out of range, a permeability on the water, a track of a material that is not
 #    there, and an overlap outside this mode are refused.
 set -eu
@@ -66,11 +68,29 @@ awk '/^material 2 soil/ {layers = 1}
      {sub(/material 2$/, "material 3"); print}' "$S/data/darcy-seepage/scene.txt" > "$W/layered.txt"
 grep -q "^material 3 silty sand permeability 1e-4" "$W/layered.txt" || fail "layered: scene not made"
 run_scene "$B" "$W/layered.txt" "$W/layered" || fail "layered: $(tail -1 "$W/layered/dlsph.log")"
-grep -q "PERMK" "$W/layered/2.dat" || fail "layered: no PERMK row in 2.dat"
+grep -q " SOIL " "$W/layered/2.dat" || fail "layered: no SOIL row in 2.dat"
 "$B/validate_liquefaction" darcy "$W/layered" | tee "$W/layered.txt" | grep darcy_flux_material
 awk '$1 ~ /^darcy_flux_material_/ {n++; if ($4 > 0.02) {print "layered: " $1 " " $4 " off"; bad = 1}}
      END {if (n != 2) {print "layered: " n " layers measured, expected 2"; bad = 1}; exit bad}' "$W/layered.txt" ||
   fail "layered permeameter"
+
+# Two layers of different porosity at rest under water (n 0.4 below, 0.5 above, the upper
+# one's own k too): the effective stress within 2 % RMS of the layered buoyant weight
+# sum (1 - n_m)(rho_s - rho_w) g dz, the water hydrostatic within 3 %, no drift.
+awk '/^material 2 soil/ {layers = 1}
+     layers && /^  0.2 0.2$/ {print "  0.2 0.1"; next}
+     layers && /^  0.0 0.2$/ {print "  0.0 0.1"; next}
+     layers && /^end/ {print; print "material 3 loose sand porosity 0.5 permeability 1e-4\n  0.0 0.1\n  0.2 0.1\n  0.2 0.2\n  0.0 0.2\nend"; layers = 0; next}
+     /^track soil-top/ {sub(/$/, " material 3")}
+     {print}' "$S/data/soil-water-rest/scene.txt" > "$W/layers-rest.txt"
+grep -q "^material 3 loose sand porosity 0.5" "$W/layers-rest.txt" || fail "layers at rest: scene not made"
+run_scene "$B" "$W/layers-rest.txt" "$W/lrest" steps=5000 || fail "layers at rest: $(tail -1 "$W/lrest/dlsph.log")"
+grep -q "SOIL  *0.5 " "$W/lrest/2.dat" || fail "layers at rest: no SOIL row for material 3 in 2.dat"
+"$B/validate_liquefaction" submerged "$W/lrest" | tee "$W/lrest.txt"
+awk '$1 == "effective_stress_rms" && !($4 <= 0.02) {print "layers at rest: effective stress " $4 " off"; bad = 1}
+     $1 == "water_pressure_rms" && !($4 <= 0.03) {print "layers at rest: water pressure " $4 " off"; bad = 1}
+     ($1 == "soil_speed_max" || $1 == "water_speed_max") && !($4 <= 0.001) {print "layers at rest: " $1 " drifts"; bad = 1}
+     END {exit bad}' "$W/lrest.txt" || fail "layers at rest"
 
 run_scene "$B" "$S/data/darcy-seepage/scene.txt" "$W/darcy" || fail "darcy: $(tail -1 "$W/darcy/dlsph.log")"
 "$B/validate_liquefaction" darcy "$W/darcy" --max-error 0.02 | tail -3 | tee "$W/darcy.txt"

@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
 #include "../test_support.h"
+#include "sph/geometry/discretize.h"
+#include "sph/io/scene_file.h"
 
 namespace {
 
@@ -154,6 +157,49 @@ TEST(ParametersFile, AnAccelerationRecordRoundTripsToTheLastDigit) {
   all.clear();
   for (const auto& m : sph::check_parameters(p)) all += m + "\n";
   EXPECT_NE(all.find("SHAKEA:"), std::string::npos) << all;
+}
+
+TEST(ParametersFile, SoilLayersRoundTripAndBadRowsAreRefused) {
+  // A soil-water scene with two soil layers, the upper one of its own porosity and permeability.
+  const std::string text =
+      "mode soil-water\ndensity 1000\nsoil_density 2650\nporosity 0.4\npermeability 1e-3\n"
+      "young 1e6\npoisson 0.3\nspacing 0.02\nsteps 1\ndt 1e-4\ngravity 0 -9.81\n"
+      "boundary box layers 3\n 0 0.4\n 0 0\n 0.2 0\n 0.2 0.4\nend\n"
+      "material 1 water\n 0 0\n 0.2 0\n 0.2 0.2\n 0 0.2\nend\n"
+      "material 2 sand\n 0 0\n 0.2 0\n 0.2 0.1\n 0 0.1\nend\n"
+      "material 3 silt porosity 0.45 permeability 1.2345678901234567e-6\n 0 0.1\n 0.2 0.1\n 0.2 0.2\n 0 0.2\nend\n"
+      "material 4 clay porosity 0.55\n 0 0.2\n 0.2 0.2\n 0.2 0.26\n 0 0.26\nend\n";
+  const sph::Parameters p = sph::geometry::discretize(sph::io::parse_scene("t", text)).params;
+  ASSERT_EQ(p.soil_materials.size(), 2u);
+  EXPECT_EQ(p.permeability_of(2), 1e-3);
+  EXPECT_EQ(p.porosity_of(2), 0.4);
+  EXPECT_EQ(p.permeability_of(3), 1.2345678901234567e-6);
+  EXPECT_EQ(p.porosity_of(3), 0.45);
+  EXPECT_EQ(p.porosity_of(4), 0.55);
+  EXPECT_EQ(p.permeability_of(4), 1e-3);   // the global k
+  sph::test::ScratchDir dir;
+  sph::io::write_parameters(dir.file("2.dat"), p, "test");
+  const sph::Parameters r = sph::io::read_parameters(dir.file("2.dat"));
+  ASSERT_EQ(r.soil_materials.size(), 2u);
+  for (int m : {2, 3, 4}) {
+    EXPECT_EQ(r.porosity_of(m), p.porosity_of(m)) << m;
+    EXPECT_EQ(r.permeability_of(m), p.permeability_of(m)) << m;
+  }
+  // A row without its k, a count beyond the rows, a row for the water, a porosity out of range.
+  std::ifstream in(dir.file("2.dat"));
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string row = "3                  SOIL      0.45000000000000001 1.2345678901234567e-06\n";
+  ASSERT_NE(all.find(row), std::string::npos) << all;
+  auto with = [&](const std::string& instead) {
+    std::string t = all;
+    t.replace(t.find(row), row.size(), instead);
+    return dir.write("bad.dat", t);
+  };
+  const std::string bad = dir.file("bad.dat");
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(with("3 SOIL 0.45\n")), bad, "expected 4 fields", "'M SOIL n k'");
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(with("")), bad, "field 'SOIL'", "NSOIL says 2 rows");
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(with("1 SOIL 0.4 1e-3\n")), bad, "SOIL", "1 is the water");
+  EXPECT_INPUT_ERROR(sph::io::read_parameters(with("3 SOIL 0.99 1e-3\n")), bad, "SOIL", "[0.02, 0.98]");
 }
 
 TEST(ParametersFile, DefaultsForOmittedFieldsAndFortranNumbers) {
