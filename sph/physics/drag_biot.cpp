@@ -76,7 +76,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   const bool parallel = n >= kParallelMinParticles;
   const double W0 = soil_pairs.W0;
   // The own value's share at each point: (1 - theta)^2 lambda dt = kZeroModeDamping, theta in
-  // [0, 1], lambda dt scaled by the point's factor (a layered soil's k / k_p).
+  // [0, 1], lambda dt scaled by the point's factor (soil layers: (n_p / n)^2 k / k_p).
   auto factor = [&](int p) { return scale ? (*scale)[p] : 1.0; };
   w.own.resize(n);
   double largest = 0.0;

@@ -81,8 +81,8 @@ struct BiotDragWork {
 // wall) neighbours, with W0 = W(0); phase: 0 wall, 1 water, 2 soil. inverse_mass: 1 / m
 // (positive); volume: mixture volumes m / rho; lambda_dt: the drag's relaxation rate times
 // dt (it sets theta). scale (optional, one factor per particle): the drag coefficient and
-// lambda at each point times that factor (layered soils: k / k_p, the point's permeability
-// k_p against the coefficient's k). Throws std::runtime_error if the solve does not reach its
+// lambda at each point times that factor (soil layers: (n_p / n)^2 k / k_p, the point's
+// porosity and permeability against the coefficient's). Throws std::runtime_error if the solve does not reach its
 // tolerance.
 template <class V>
 DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
