@@ -75,106 +75,115 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   if (n == 0 || cross.pairs() == 0) return out;
   const bool parallel = n >= kParallelMinParticles;
   const double W0 = soil_pairs.W0;
-  // The own value's share at each point: (1 - theta)^2 lambda dt = kZeroModeDamping, theta in
-  // [0, 1], lambda dt scaled by the point's factor (soil layers: (n_p / n)^2 k / k_p).
   auto factor = [&](int p) { return scale ? (*scale)[p] : 1.0; };
-  w.own.resize(n);
-  double largest = 0.0;
-  for (int p = 0; p < n; ++p) {
-    const double ldt = lambda_dt * factor(p);
-    w.own[p] = std::sqrt(std::min(1.0, kZeroModeDamping / std::max(ldt, 1e-300)));
-    largest = std::max(largest, ldt);
-  }
   const std::vector<double>& own = w.own;
   auto own_list = [&](int i) -> const neighbors::PairListOf<V>& {
     return phase[i] == 2 ? soil_pairs : water_pairs;
   };
   auto active = [&](int i) { return phase[i] == 1 || phase[i] == 2; };
-  // The supports of the two interpolants at each point, and its share phi of the other phase.
-  w.s_own.assign(n, 0.0);
-  w.s_other.assign(n, 0.0);
-  w.phi.assign(n, 0.0);
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int p = 0; p < n; ++p) {
-    if (!active(p)) continue;
-    const neighbors::PairListOf<V>& ol = own_list(p);
-    double so = vol[p] * W0, sx = 0.0;
-    for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k)
-      if (phase[ol.j[k]] == phase[p]) so += vol[ol.j[k]] * ol.W[k];
-    for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k) sx += vol[cross.j[k]] * cross.W[k];
-    w.s_own[p] = so;
-    w.s_other[p] = sx;
-    w.phi[p] = sx > 0 ? 0.5 * std::min(1.0, sx / so) : 0.0;   // half: both phases' points
-  }
-  // The stencils of K, made once per solve. Row p of B: delta_p = sum_k B_pk u_k,
-  //   delta_p = theta v~own(p) + (1 - theta) u_p - v~other(p);
-  // row i of B^T carries each point's weight: (B^T)_ip = V_p phi_p B_pi, so that
-  // K u = C B^T (B u) is two passes over stored coefficients (gathers, no atomics). Both rows
-  // of a particle have room for itself, its own phase's neighbours and the other phase's.
-  w.row_start.resize(n + 1);
-  w.row_start[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const neighbors::PairListOf<V>& ol = own_list(i);
-    const int room = active(i) ? 1 + (ol.offset[i + 1] - ol.offset[i]) +
-                                     (cross.offset[i + 1] - cross.offset[i])
-                               : 0;
-    w.row_start[i + 1] = w.row_start[i] + room;
-  }
-  const std::size_t room = static_cast<std::size_t>(w.row_start[n]);
-  w.b_col.resize(room);
-  w.b_val.resize(room);
-  w.bt_col.resize(room);
-  w.bt_val.resize(room);
-  w.b_count.resize(n);
-  w.bt_count.resize(n);
-  w.diag.resize(n);
   const double hc = dt * coefficient;
+  // The stencils belong to the configuration: the second solve of a step and the first of the
+  // next see the same particles, and the caller says so (stencils_valid).
+  const bool reuse = w.stencils_valid && w.stencils_dt == dt &&
+                     w.b_count.size() == static_cast<std::size_t>(n);
+  if (!reuse) {
+    // The own value's share at each point: (1 - theta)^2 lambda dt = kZeroModeDamping, theta in
+    // [0, 1], lambda dt scaled by the point's factor (soil layers: (n_p / n)^2 k / k_p).
+    w.own.resize(n);
+    w.largest_lambda_dt = 0.0;
+    for (int p = 0; p < n; ++p) {
+      const double ldt = lambda_dt * factor(p);
+      w.own[p] = std::sqrt(std::min(1.0, kZeroModeDamping / std::max(ldt, 1e-300)));
+      w.largest_lambda_dt = std::max(w.largest_lambda_dt, ldt);
+    }
+    // The supports of the two interpolants at each point, and its share phi of the other phase.
+    w.s_own.assign(n, 0.0);
+    w.s_other.assign(n, 0.0);
+    w.phi.assign(n, 0.0);
 #pragma omp parallel for schedule(static) if (parallel)
-  for (int p = 0; p < n; ++p) {
-    int c = 0;
-    if (active(p) && w.phi[p] > 0) {
-      int* col = w.b_col.data() + w.row_start[p];
-      double* val = w.b_val.data() + w.row_start[p];
+    for (int p = 0; p < n; ++p) {
+      if (!active(p)) continue;
       const neighbors::PairListOf<V>& ol = own_list(p);
-      const double so = (1.0 - own[p]) / w.s_own[p], sx = 1.0 / w.s_other[p];
-      col[c] = p, val[c++] = vol[p] * W0 * so + own[p];
-      for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k) {
-        const int j = ol.j[k];
-        if (phase[j] == phase[p]) col[c] = j, val[c++] = vol[j] * ol.W[k] * so;
-      }
-      for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k)
-        col[c] = cross.j[k], val[c++] = -vol[cross.j[k]] * cross.W[k] * sx;
+      double so = vol[p] * W0, sx = 0.0;
+      for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k)
+        if (phase[ol.j[k]] == phase[p]) so += vol[ol.j[k]] * ol.W[k];
+      for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k) sx += vol[cross.j[k]] * cross.W[k];
+      w.s_own[p] = so;
+      w.s_other[p] = sx;
+      w.phi[p] = sx > 0 ? 0.5 * std::min(1.0, sx / so) : 0.0;   // half: both phases' points
     }
-    w.b_count[p] = c;
-  }
-  // B^T, and the Jacobi preconditioner m_i + dt C sum_p V_p phi_p B_pi^2 from it.
-#pragma omp parallel for schedule(static) if (parallel)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    double d = 0.0;
-    if (active(i)) {
-      int* col = w.bt_col.data() + w.row_start[i];
-      double* val = w.bt_val.data() + w.row_start[i];
+    // The stencils of K, made once per solve. Row p of B: delta_p = sum_k B_pk u_k,
+    //   delta_p = theta v~own(p) + (1 - theta) u_p - v~other(p);
+    // row i of B^T carries each point's weight: (B^T)_ip = V_p phi_p B_pi, so that
+    // K u = C B^T (B u) is two passes over stored coefficients (gathers, no atomics). Both rows
+    // of a particle have room for itself, its own phase's neighbours and the other phase's.
+    w.row_start.resize(n + 1);
+    w.row_start[0] = 0;
+    for (int i = 0; i < n; ++i) {
       const neighbors::PairListOf<V>& ol = own_list(i);
-      auto add = [&](int p, double b) {
-        const double bt = vol[p] * w.phi[p] * factor(p) * b;
-        col[c] = p, val[c++] = bt;
-        d += bt * b;
-      };
-      if (w.phi[i] > 0) add(i, (1.0 - own[i]) * vol[i] * W0 / w.s_own[i] + own[i]);
-      for (int k = ol.offset[i]; k < ol.offset[i + 1]; ++k) {
-        const int p = ol.j[k];
-        if (phase[p] == phase[i] && w.phi[p] > 0)
-          add(p, (1.0 - own[p]) * vol[i] * ol.W[k] / w.s_own[p]);
-      }
-      for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
-        const int p = cross.j[k];
-        if (w.phi[p] > 0) add(p, -vol[i] * cross.W[k] / w.s_other[p]);
-      }
+      const int room = active(i) ? 1 + (ol.offset[i + 1] - ol.offset[i]) +
+                                       (cross.offset[i + 1] - cross.offset[i])
+                                 : 0;
+      w.row_start[i + 1] = w.row_start[i] + room;
     }
-    w.bt_count[i] = c;
-    w.diag[i] = 1.0 / im[i] + hc * d;
+    const std::size_t room = static_cast<std::size_t>(w.row_start[n]);
+    w.b_col.resize(room);
+    w.b_val.resize(room);
+    w.bt_col.resize(room);
+    w.bt_val.resize(room);
+    w.b_count.resize(n);
+    w.bt_count.resize(n);
+    w.diag.resize(n);
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int p = 0; p < n; ++p) {
+      int c = 0;
+      if (active(p) && w.phi[p] > 0) {
+        int* col = w.b_col.data() + w.row_start[p];
+        double* val = w.b_val.data() + w.row_start[p];
+        const neighbors::PairListOf<V>& ol = own_list(p);
+        const double so = (1.0 - own[p]) / w.s_own[p], sx = 1.0 / w.s_other[p];
+        col[c] = p, val[c++] = vol[p] * W0 * so + own[p];
+        for (int k = ol.offset[p]; k < ol.offset[p + 1]; ++k) {
+          const int j = ol.j[k];
+          if (phase[j] == phase[p]) col[c] = j, val[c++] = vol[j] * ol.W[k] * so;
+        }
+        for (int k = cross.offset[p]; k < cross.offset[p + 1]; ++k)
+          col[c] = cross.j[k], val[c++] = -vol[cross.j[k]] * cross.W[k] * sx;
+      }
+      w.b_count[p] = c;
+    }
+    // B^T, and the Jacobi preconditioner m_i + dt C sum_p V_p phi_p B_pi^2 from it.
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int i = 0; i < n; ++i) {
+      int c = 0;
+      double d = 0.0;
+      if (active(i)) {
+        int* col = w.bt_col.data() + w.row_start[i];
+        double* val = w.bt_val.data() + w.row_start[i];
+        const neighbors::PairListOf<V>& ol = own_list(i);
+        auto add = [&](int p, double b) {
+          const double bt = vol[p] * w.phi[p] * factor(p) * b;
+          col[c] = p, val[c++] = bt;
+          d += bt * b;
+        };
+        if (w.phi[i] > 0) add(i, (1.0 - own[i]) * vol[i] * W0 / w.s_own[i] + own[i]);
+        for (int k = ol.offset[i]; k < ol.offset[i + 1]; ++k) {
+          const int p = ol.j[k];
+          if (phase[p] == phase[i] && w.phi[p] > 0)
+            add(p, (1.0 - own[p]) * vol[i] * ol.W[k] / w.s_own[p]);
+        }
+        for (int k = cross.offset[i]; k < cross.offset[i + 1]; ++k) {
+          const int p = cross.j[k];
+          if (w.phi[p] > 0) add(p, -vol[i] * cross.W[k] / w.s_other[p]);
+        }
+      }
+      w.bt_count[i] = c;
+      w.diag[i] = 1.0 / im[i] + hc * d;
+    }
+    w.stencils_valid = true;
+    w.stencils_dt = dt;
   }
+  const double largest = w.largest_lambda_dt;
   auto apply_K = [&](const std::vector<V>& u, std::vector<V>& Ku) {
 #pragma omp parallel for schedule(static) if (parallel)
     for (int p = 0; p < n; ++p) {

@@ -69,6 +69,12 @@ struct BiotDragWork {
   // b_count[i] / bt_count[i] entries long.
   std::vector<int> row_start, b_count, bt_count, b_col, bt_col;
   std::vector<double> b_val, bt_val;
+  // The stencils (with the supports, phi, theta and the diagonal) hold for the configuration
+  // and the dt they were made for: the caller sets stencils_valid = false whenever particles
+  // move or their masses, densities or pairs change; another dt or count makes them again.
+  bool stencils_valid = false;
+  double stencils_dt = 0.0;
+  double largest_lambda_dt = 0.0;
   // 2D: a factorisation of an earlier M + dt K, used while it keeps the iterations few and
   // made again when it does not (or when the particles change).
   std::shared_ptr<DragFactor> factor;

@@ -192,6 +192,7 @@ template <int D>
 void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   g_ = body_.at(time);
   time_ = time;
+  drag_work_.stencils_valid = false;
   if (!s.has_pressure() || !s.has_stress())
     throw std::logic_error("soil-water scheme needs the pressure and the stress fields");
   const int n = s.size();
@@ -478,6 +479,7 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
   const physics::DragSolve first = apply_drag(s, 0.5 * dt, step, time);
+  drag_work_.stencils_valid = false;   // the particles move: the second solve makes its own
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kWall) {
       s.x[i] += s.v[i] * dt;
