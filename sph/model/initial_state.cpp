@@ -5,6 +5,7 @@
 #include <map>
 #include <utility>
 
+#include "sph/geometry/gravity_columns.h"
 #include "sph/kernels/kernels.h"
 #include "sph/neighbors/cell_search.h"
 #include "sph/neighbors/pair_list.h"
@@ -17,28 +18,9 @@ namespace sph::model {
 
 namespace {
 
-// The column of x across gravity: its cell along one axis across `down` in 2D, two in 3D.
-using Column = std::pair<long, long>;
-struct Columns {
-  Vec2 across2;
-  Vec3 e1, e2;
-  double dx;
-  long cell(double d) const { return static_cast<long>(std::floor(d / dx)); }
-  Column of(Vec2 x) const { return {cell(dot(x, across2)), 0}; }
-  Column of(Vec3 x) const { return {cell(dot(x, e1)), cell(dot(x, e2))}; }
-};
-
-Columns columns_across(Vec2 down, double dx) { return {{-down.y, down.x}, {}, {}, dx}; }
-
-Columns columns_across(Vec3 down, double dx) {
-  // Any two unit vectors normal to `down` and to each other.
-  const Vec3 t = std::abs(down.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 e1 = t - down * dot(t, down);
-  e1 = e1 / norm(e1);
-  const Vec3 e2{down.y * e1.z - down.z * e1.y, down.z * e1.x - down.x * e1.z,
-                down.x * e1.y - down.y * e1.x};
-  return {{}, e1, e2, dx};
-}
+using geometry::Column;
+using geometry::columns_across;
+using Columns = geometry::GravityColumns;
 
 // Soil layers: at each member particle, the sum of w_j dx over the members above it in its
 // column across gravity, and half of its own (the weight of the column above its centre, with
