@@ -49,6 +49,17 @@ std::vector<double> column_weight_above(const ParticleSetOf<D>& s, Vec<D> g, dou
   return out;
 }
 
+// The nearest neighbour j of particle i with take(j) (the first at equal distances), and its
+// distance; -1 and infinity when there is none.
+template <class V, class Take>
+std::pair<int, double> nearest_neighbour(const neighbors::PairListOf<V>& pairs, int i, Take take) {
+  int best = -1;
+  double bestr = 1e300;
+  for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
+    if (take(pairs.j[k]) && pairs.r[k] < bestr) best = pairs.j[k], bestr = pairs.r[k];
+  return {best, bestr};
+}
+
 }  // namespace
 
 template <int D>
@@ -103,18 +114,11 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
   // A soil particle's depth below the water surface: from its nearest water neighbour (the
   // overlapping lattices share positions), 0 where no water lies around it.
   std::vector<double> dws(n, 0.0);
-  {
-    for (int i = 0; i < n; ++i) {
-      if (!is_soil(i)) continue;
-      double best = 0.0, bestr = 1e300;
-      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-        const int j = pairs.j[k];
-        if (!is_water(j) || pairs.r[k] >= bestr) continue;
-        bestr = pairs.r[k];
-        best = dw[j] + dot(s.x[i] - s.x[j], g / std::max(gmag, 1e-300));
-      }
-      dws[i] = std::max(0.0, best);
-    }
+  const Vec<D> down = g / std::max(gmag, 1e-300);
+  for (int i = 0; i < n; ++i) {
+    if (!is_soil(i)) continue;
+    const int j = nearest_neighbour(pairs, i, is_water).first;
+    if (j >= 0) dws[i] = std::max(0.0, dw[j] + dot(s.x[i] - s.x[j], down));
   }
   // EXCESS 1: the pore water carries the soil's buoyant weight, (1 - n)(rho_s - rho_w) g times
   // the depth below the soil's surface (the water of the soil's columns, below its surface).
@@ -133,17 +137,10 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
     for (int i = 0; i < n; ++i) {
       if (!is_water(i)) continue;
       // A water particle: its nearest soil neighbour's, carried to its own depth.
-      int best = -1;
-      double bestr = 1e300;
-      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-        const int j = pairs.j[k];
-        if (!is_soil(j) || pairs.r[k] >= bestr) continue;
-        bestr = pairs.r[k];
-        best = j;
-      }
-      excess[i] = 0.0;
-      if (best >= 0 && bestr <= 0.5 * p.spacing)
-        excess[i] = std::max(0.0, excess[best] + w[best] * dot(s.x[i] - s.x[best], g / std::max(gmag, 1e-300)));
+      const auto [j, r] = nearest_neighbour(pairs, i, is_soil);
+      excess[i] = j >= 0 && r <= 0.5 * p.spacing
+                      ? std::max(0.0, excess[j] + w[j] * dot(s.x[i] - s.x[j], down))
+                      : 0.0;
     }
   } else if (p.excess_pore_pressure) {
     const double gb = (1 - por) * (p.soil_density - p.density) * gmag;
@@ -151,14 +148,9 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
       if (is_soil(i)) excess[i] = gb * ds[i];
       if (!is_water(i)) continue;
       // A water particle's depth below the soil surface: that of its nearest soil neighbour.
-      double best = -1.0, bestr = 1e300;
-      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
-        const int j = pairs.j[k];
-        if (!is_soil(j) || pairs.r[k] >= bestr) continue;
-        bestr = pairs.r[k];
-        best = ds[j] + dot(s.x[i] - s.x[j], g / std::max(gmag, 1e-300));
-      }
-      if (bestr <= 0.5 * p.spacing) excess[i] = gb * std::max(0.0, best);
+      const auto [j, r] = nearest_neighbour(pairs, i, is_soil);
+      if (j >= 0 && r <= 0.5 * p.spacing)
+        excess[i] = gb * std::max(0.0, ds[j] + dot(s.x[i] - s.x[j], down));
     }
   }
   physics::TaitEOS eos{p.density, p.sound_speed, p.tait_gamma};

@@ -11,14 +11,14 @@ namespace sph::physics {
 
 template <int D>
 void excess_pore_pressure(const std::vector<Vec<D>>& x, const std::vector<double>& p,
-                          const std::vector<char>& water, const std::vector<char>& fluid,
+                          const std::vector<char>& water, const std::vector<char>& wall,
                           const Vec<D>& g, double rho_w, double dx, std::vector<double>& out) {
   const int n = static_cast<int>(x.size());
   out.assign(n, 0.0);
   const double gn = norm(g);
   if (n == 0 || !(gn > 0)) {
     for (int i = 0; i < n; ++i)
-      if (fluid[i]) out[i] = p[i];
+      if (!wall[i]) out[i] = p[i];
     return;
   }
   const Vec<D> down = g / gn;
@@ -33,7 +33,7 @@ void excess_pore_pressure(const std::vector<Vec<D>>& x, const std::vector<double
   }
   const long reach2 = D == 3 ? 1 : 0;
   for (int i = 0; i < n; ++i) {
-    if (!fluid[i]) continue;
+    if (wall[i]) continue;
     const geometry::Column c = cols.of(x[i]);
     double eta = -std::numeric_limits<double>::infinity();
     for (long a = -1; a <= 1; ++a)

@@ -13,11 +13,11 @@
 
 namespace sph::physics {
 
-// water: 1 at the water particles; fluid: 1 at the particles that get a value (water and
-// soil); dx: the lattice spacing (the column width and half the top particle's layer).
+// water: 1 at the water particles; wall: 1 at the walls (they get 0); dx: the lattice
+// spacing (the column width and half the top particle's layer).
 template <int D>
 void excess_pore_pressure(const std::vector<Vec<D>>& x, const std::vector<double>& p,
-                          const std::vector<char>& water, const std::vector<char>& fluid,
+                          const std::vector<char>& water, const std::vector<char>& wall,
                           const Vec<D>& g, double rho_w, double dx, std::vector<double>& out);
 
 }  // namespace sph::physics

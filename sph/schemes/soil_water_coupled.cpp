@@ -234,9 +234,18 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   // its soil ahead of the water (measured), where the book's test flows for 3 s with the
   // water ahead.
   for (int i = 0; i < n; ++i) c_[i] = phase_[i] == kSoil ? c_soil_ : eos_.c0;
-  if (!p_.soil_materials.empty())   // each layer's skeleton at its own partial density
-    for (int i = 0; i < n; ++i)
-      if (phase_[i] == kSoil) c_[i] *= std::sqrt((1 - n_max_) / (1 - p_.porosity_of(s.pmat[i])));
+  // Soil layers: each layer's skeleton at its own partial density, and its drag factor
+  // (n_p / n)^2 k / k_p (apply_drag).
+  soil_scale_.clear();
+  if (!p_.soil_materials.empty()) {
+    soil_scale_.assign(n, 1.0);
+    for (int i = 0; i < n; ++i) {
+      if (phase_[i] != kSoil) continue;
+      const double np = p_.porosity_of(s.pmat[i]), r = np / p_.porosity;
+      c_[i] *= std::sqrt((1 - n_max_) / (1 - np));
+      soil_scale_[i] = r * r * p_.permeability / p_.permeability_of(s.pmat[i]);
+    }
+  }
   v_prescribed_ = s.v;
   verlet_.invalidate();
   build_pairs(s);
@@ -443,12 +452,7 @@ physics::DragSolve SoilWaterCoupledOf<D>::apply_drag(Particles& s, double dt, lo
   // (their resistances averaged: the harmonic mean of k).
   const std::vector<double>* scale = nullptr;
   if (!p_.soil_materials.empty()) {
-    drag_scale_.assign(n, 1.0);
-    for (int i = 0; i < n; ++i)
-      if (phase_[i] == kSoil) {
-        const double r = p_.porosity_of(s.pmat[i]) / p_.porosity;
-        drag_scale_[i] = r * r * p_.permeability / p_.permeability_of(s.pmat[i]);
-      }
+    drag_scale_ = soil_scale_;   // the soil points' own (prepare), the water's below
     for (int i = 0; i < n; ++i) {
       if (phase_[i] != kWater) continue;
       double sw = 0.0, ss = 0.0;
@@ -539,11 +543,9 @@ void SoilWaterCoupledOf<D>::prepare_output(Particles& s) {
   // The excess pore pressure under the water's free surface, hydrostatic along the frame's
   // gravity (turned by the tilt; the shaking table's acceleration is not static).
   if (s.pex.size() == static_cast<std::size_t>(n)) {
-    fluid_.assign(n, 0);
-    for (int i = 0; i < n; ++i) fluid_[i] = phase_[i] != kWall;
     V gravity = g_;
     gravity[0] += body_.base_acceleration(time_);
-    physics::excess_pore_pressure<D>(s.x, s.p, water_mask_, fluid_, gravity, p_.density,
+    physics::excess_pore_pressure<D>(s.x, s.p, water_mask_, wall_mask_, gravity, p_.density,
                                      p_.spacing, s.pex);
   }
 }

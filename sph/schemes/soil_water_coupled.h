@@ -103,12 +103,13 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> all_, water_, soil_, cross_;
   std::vector<char> phase_;     // 0 wall, 1 water, 2 soil
-  std::vector<char> water_mask_, soil_mask_, wall_mask_, fluid_;
+  std::vector<char> water_mask_, soil_mask_, wall_mask_;
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
   std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
-  std::vector<double> drag_scale_;   // layered soil: k / k_p at each point
+  std::vector<double> soil_scale_;   // soil layers: (n_p / n)^2 k / k_p at the soil particles
+  std::vector<double> drag_scale_;   // soil layers: the drag factor at each point
   bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
   std::vector<V> v_prescribed_, v_seen_, acc_;
   std::vector<physics::VelocityGradientOf<D>> L_;

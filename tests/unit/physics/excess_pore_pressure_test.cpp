@@ -16,9 +16,9 @@ TEST(ExcessPorePressure, ZeroUnderAHydrostaticColumnTheExcessInTheSoilBelow) {
   const double dx = 0.01, rho = 1000, g = 9.81;
   std::vector<Vec2> x;
   std::vector<double> p;
-  std::vector<char> water, fluid;
+  std::vector<char> water, wall;
   auto add = [&](Vec2 xi, double pi, bool w, bool f) {
-    x.push_back(xi), p.push_back(pi), water.push_back(w), fluid.push_back(f);
+    x.push_back(xi), p.push_back(pi), water.push_back(w), wall.push_back(!f);
   };
   for (int i = 0; i < 10; ++i) {
     for (int j = 0; j < 6; ++j) {
@@ -29,15 +29,15 @@ TEST(ExcessPorePressure, ZeroUnderAHydrostaticColumnTheExcessInTheSoilBelow) {
     add({(i + 0.5) * dx, -0.5 * dx}, 5e3, false, false);
   }
   std::vector<double> out;
-  sph::physics::excess_pore_pressure<2>(x, p, water, fluid, Vec2{0, -g}, rho, dx, out);
+  sph::physics::excess_pore_pressure<2>(x, p, water, wall, Vec2{0, -g}, rho, dx, out);
   for (std::size_t k = 0; k < x.size(); ++k) {
-    if (!fluid[k]) EXPECT_EQ(out[k], 0.0);
+    if (wall[k]) EXPECT_EQ(out[k], 0.0);
     else if (water[k]) EXPECT_NEAR(out[k], 0.0, 1e-9) << k;
     else EXPECT_NEAR(out[k], 100.0, 1e-9) << k;
   }
   // A soil particle beside the water, beyond the columns next to it: no hydrostatic part.
   add({0.2, 0.005}, 42.0, false, true);
-  sph::physics::excess_pore_pressure<2>(x, p, water, fluid, Vec2{0, -g}, rho, dx, out);
+  sph::physics::excess_pore_pressure<2>(x, p, water, wall, Vec2{0, -g}, rho, dx, out);
   EXPECT_EQ(out.back(), 42.0);
 }
 
@@ -52,9 +52,9 @@ TEST(ExcessPorePressure, ColumnsAndDepthFollowATiltedGravity) {
     x.push_back(up * ((j + 0.5) * dx) + Vec2{0.3, 0.1});
     p.push_back(rho * g * (8 - j - 0.5) * dx + (j == 2 ? 50.0 : 0.0));
   }
-  std::vector<char> water(x.size(), 1), fluid(x.size(), 1);
+  std::vector<char> water(x.size(), 1), wall(x.size(), 0);
   std::vector<double> out;
-  sph::physics::excess_pore_pressure<2>(x, p, water, fluid, down, rho, dx, out);
+  sph::physics::excess_pore_pressure<2>(x, p, water, wall, down, rho, dx, out);
   for (std::size_t k = 0; k < x.size(); ++k) EXPECT_NEAR(out[k], k == 2 ? 50.0 : 0.0, 1e-8) << k;
 }
 
@@ -68,9 +68,9 @@ TEST(ExcessPorePressure, ThreeDimensionsZeroUnderHydrostatic) {
         x.push_back({(i + 0.5) * dx, (j + 0.5) * dx, (k + 0.5) * dx});
         p.push_back(rho * g * (5 * dx - x.back().z) + (k == 0 ? 7.0 : 0.0));
       }
-  std::vector<char> water(x.size(), 1), fluid(x.size(), 1);
+  std::vector<char> water(x.size(), 1), wall(x.size(), 0);
   std::vector<double> out;
-  sph::physics::excess_pore_pressure<3>(x, p, water, fluid, Vec3{0, 0, -g}, rho, dx, out);
+  sph::physics::excess_pore_pressure<3>(x, p, water, wall, Vec3{0, 0, -g}, rho, dx, out);
   for (std::size_t k = 0; k < x.size(); ++k)
     EXPECT_NEAR(out[k], x[k].z < dx ? 7.0 : 0.0, 1e-8) << k;
 }
