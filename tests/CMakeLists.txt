@@ -37,3 +37,8 @@ foreach(script ${PIPELINE_TESTS})
            COMMAND ${script} ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
   set_tests_properties(pipeline.${name} PROPERTIES TIMEOUT 1800)
 endforeach()
+
+# The allocation counter that tests/pipeline/test_allocations.sh preloads.
+add_library(malloc_counter MODULE tools/malloc_counter.cpp)
+target_link_libraries(malloc_counter PRIVATE ${CMAKE_DL_LIBS})
+set_target_properties(malloc_counter PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -31,37 +31,40 @@ inline void sort_row(int* first, int* last) {
   }
 }
 
-// Fills rows from a visitor visit(i, emit), each row sorted by index. Serially in one pass
-// into `index` (whose capacity survives between builds), growing it ahead of each row by
-// bound(i) >= the emits of row i (or by push_back when bound returns -1); in parallel in two
-// passes (count, then fill), so that rows are contiguous.
-template <class Visit, class Bound>
-void fill_rows(int n, Visit&& visit, Bound&& bound, NeighborRows& out) {
+// Fills rows from a visitor visit(i, above, emit) that emits the neighbours j of i (with
+// j > i only when `above`), each row sorted by index.
+// Serially each pair is found once, from its lower index: a first pass counts it into both
+// rows; a second writes i into row j, so that every row's partners below it arrive in
+// increasing order; the partners above then come from transposing those parts, again in
+// increasing order. No row needs a sort, and `index` keeps its capacity between builds.
+// In parallel: two passes over the full rows (count, then fill and sort), so that each thread
+// writes only its own rows.
+template <class Visit>
+void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor) {
   if (run_serial(n)) {
-    std::vector<int>& index = out.index;
-    std::size_t p = 0;
-    for (int i = 0; i < n; ++i) {
-      const int b = bound(i);
-      if (b < 0) {
-        index.resize(p);
-        visit(i, [&](int j) { index.push_back(j); });
-        p = index.size();
-      } else {
-        if (index.size() < p + b) index.resize(std::max(p + b, index.size() + index.size() / 2));
-        int* dst = index.data();
-        visit(i, [&](int j) { dst[p++] = j; });
-      }
-      out.offset[i + 1] = static_cast<int>(p);
-      sort_row(index.data() + out.offset[i], index.data() + p);
+    int* count = out.offset.data() + 1;
+    for (int i = 0; i < n; ++i)
+      visit(i, true, [&](int j) {
+        ++count[i];
+        ++count[j];
+      });
+    for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+    out.index.resize(out.offset[n]);
+    int* index = out.index.data();
+    cursor.assign(out.offset.begin(), out.offset.end() - 1);
+    int* next = cursor.data();
+    for (int i = 0; i < n; ++i) visit(i, true, [&](int j) { index[next[j]++] = i; });
+    for (int j = 0; j < n; ++j) {
+      const int below_end = next[j];
+      for (int k = out.offset[j]; k < below_end; ++k) index[next[index[k]]++] = j;
     }
-    index.resize(p);
     return;
   }
   std::vector<int> counts(n, 0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int c = 0;
-    visit(i, [&](int) { ++c; });
+    visit(i, false, [&](int) { ++c; });
     counts[i] = c;
   }
   for (int i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + counts[i];
@@ -69,7 +72,7 @@ void fill_rows(int n, Visit&& visit, Bound&& bound, NeighborRows& out) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int k = out.offset[i];
-    visit(i, [&](int j) { out.index[k++] = j; });
+    visit(i, false, [&](int j) { out.index[k++] = j; });
     sort_row(out.index.data() + out.offset[i], out.index.data() + out.offset[i + 1]);
   }
 }
@@ -77,7 +80,8 @@ void fill_rows(int n, Visit&& visit, Bound&& bound, NeighborRows& out) {
 }  // namespace
 
 template <class V>
-void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
+void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
+                 CellSearchWork<V>& work) {
   constexpr int D = V::kDim;
   const int n = static_cast<int>(x.size());
   out.offset.assign(n + 1, 0);
@@ -109,7 +113,12 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
     for (int d = 0; d < D; ++d) nc[d] = static_cast<int>(nc_d[d]);
     std::size_t ncells = 1;
     for (int d = 0; d < D; ++d) ncells *= static_cast<std::size_t>(nc[d]);
-    std::vector<int> cell(n), start(ncells + 1, 0), order(n);
+    std::vector<int>& cell = work.cell;
+    std::vector<int>& start = work.start;
+    std::vector<int>& order = work.order;
+    cell.resize(n);
+    start.assign(ncells + 1, 0);
+    order.resize(n);
     for (int i = 0; i < n; ++i) {
       int c = 0;
       for (int d = D - 1; d >= 0; --d)
@@ -119,11 +128,13 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
     }
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     {
-      std::vector<int> fill(start.begin(), start.end() - 1);
+      std::vector<int>& fill = work.cursor;
+      fill.assign(start.begin(), start.end() - 1);
       for (int i = 0; i < n; ++i) order[fill[cell[i]]++] = i;
     }
     // Positions in cell order, so that the scan of a cell reads contiguous memory.
-    std::vector<V> xs(n);
+    std::vector<V>& xs = work.xs;
+    xs.resize(n);
     for (int k = 0; k < n; ++k) xs[k] = x[order[k]];
     // Calls row(c0, c1) for the x-ranges [c0, c1] of cells next to the cell of particle i.
     auto rows_of = [&](int i, auto&& row) {
@@ -143,21 +154,17 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
           }
       }
     };
-    auto visit = [&](int i, auto&& emit) {
+    auto visit = [&](int i, bool above, auto&& emit) {
       const V xi = x[i];
+      const int lowest = above ? i : -1;   // j > lowest, and j != i
       rows_of(i, [&](int c0, int c1) {
         for (int k = start[c0]; k < start[c1 + 1]; ++k) {
           const int j = order[k];
-          if (j != i && norm2(xi - xs[k]) < r2) emit(j);
+          if (j > lowest && j != i && norm2(xi - xs[k]) < r2) emit(j);
         }
       });
     };
-    auto bound = [&](int i) {
-      int b = 0;
-      rows_of(i, [&](int c0, int c1) { b += start[c1 + 1] - start[c0]; });
-      return b;
-    };
-    fill_rows(n, visit, bound, out);
+    fill_rows(n, visit, out, work.cursor);
     return;
   }
 
@@ -188,7 +195,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
   });
   std::vector<std::int64_t> sorted_key(n);
   for (int k = 0; k < n; ++k) sorted_key[k] = key[order[k]];
-  auto scan = [&](int i, const std::int64_t* c, auto&& emit) {
+  auto scan = [&](int i, int lowest, const std::int64_t* c, auto&& emit) {
     // The x-range of cells c - 1 .. c + 1 along x at the other coordinates of c.
     std::int64_t a[D], b[D];
     for (int d = 0; d < D; ++d) a[d] = b[d] = c[d];
@@ -198,33 +205,36 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
     auto first = std::lower_bound(sorted_key.begin(), sorted_key.end(), lo_key);
     for (auto it = first; it != sorted_key.end() && *it <= hi_key; ++it) {
       const int j = order[it - sorted_key.begin()];
-      if (j == i) continue;
+      if (j == i || j <= lowest) continue;
       if (norm2(x[i] - x[j]) < r2) emit(j);
     }
   };
-  auto visit = [&](int i, auto&& emit) {
+  auto visit = [&](int i, bool above, auto&& emit) {
+    const int lowest = above ? i : -1;
     const std::int64_t* ci = &cc[std::size_t(i) * D];
     std::int64_t c[D];
     for (int d = 0; d < D; ++d) c[d] = ci[d];
     if constexpr (D == 2) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         c[1] = ci[1] + dy;
-        scan(i, c, emit);
+        scan(i, lowest, c, emit);
       }
     } else {
       for (std::int64_t dz = -1; dz <= 1; ++dz)
         for (std::int64_t dy = -1; dy <= 1; ++dy) {
           c[1] = ci[1] + dy;
           c[2] = ci[2] + dz;
-          scan(i, c, emit);
+          scan(i, lowest, c, emit);
         }
     }
   };
-  fill_rows(n, visit, [](int) { return -1; }, out);
+  fill_rows(n, visit, out, work.cursor);
 }
 
-template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out);
-template void cell_search(const std::vector<Vec3>& x, double radius, NeighborRows& out);
+template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out,
+                          CellSearchWork<Vec2>& work);
+template void cell_search(const std::vector<Vec3>& x, double radius, NeighborRows& out,
+                          CellSearchWork<Vec3>& work);
 
 template <class V>
 void brute_force_search(const std::vector<V>& x, double radius, NeighborRows& out) {

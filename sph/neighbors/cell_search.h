@@ -16,9 +16,28 @@ struct NeighborRows {
   int count(int i) const { return offset[i + 1] - offset[i]; }
 };
 
+// The work arrays of a search (cells, the particles in cell order, the fill cursors), kept by
+// a caller that searches every few steps so that a rebuild allocates nothing once the sizes
+// settle.
+template <class V>
+struct CellSearchWork {
+  std::vector<int> cell, start, order, cursor;
+  std::vector<V> xs;
+  // periodic_cell_search: the particles with their images, whose owner each is, their rows.
+  std::vector<V> xa;
+  std::vector<int> owner;
+  NeighborRows all;
+};
+
 // All j != i with |x_i - x_j| < radius, by linked cells of side `radius`; V is Vec2 or Vec3.
 template <class V>
-void cell_search(const std::vector<V>& x, double radius, NeighborRows& out);
+void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
+                 CellSearchWork<V>& work);
+template <class V>
+void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
+  CellSearchWork<V> work;
+  cell_search(x, radius, out, work);
+}
 // The same by testing every pair: the reference the tests compare against.
 template <class V>
 void brute_force_search(const std::vector<V>& x, double radius, NeighborRows& out);

@@ -1,5 +1,7 @@
 #include "sph/neighbors/pair_list.h"
 
+#include <stdexcept>
+#include <string>
 #include <variant>
 
 #ifdef _OPENMP
@@ -12,113 +14,193 @@ namespace sph::neighbors {
 
 namespace {
 
-// One pass over the candidates into arrays sized for all of them (their capacity survives
-// from the previous build), then cut to the pairs found.
-template <class V, class K>
-void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                  double s2, const PeriodicX& per, PairListOf<V>& out) {
-  const int n = static_cast<int>(x.size());
-  const std::size_t cap = static_cast<std::size_t>(cand.offset[n]);
-  out.j.resize(cap);
-  out.rij.resize(cap);
-  out.r.resize(cap);
-  out.W.resize(cap);
-  out.gradW.resize(cap);
-  int* oj = out.j.data();
-  V* orij = out.rij.data();
-  double* orr = out.r.data();
-  double* ow = out.W.data();
-  V* og = out.gradW.data();
-  int p = 0;
-  out.offset[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const V xi = x[i];
-    for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
-      const int j = cand.index[k];
-      const V d = per.separation(xi, x[j]);
-      const double d2 = norm2(d);
-      if (d2 >= s2) continue;
-      const double r = std::sqrt(d2);
-      double w, g;
-      kernel.W_gradient(r, w, g);
-      oj[p] = j;
-      orij[p] = d;
-      orr[p] = r;
-      ow[p] = w;
-      og[p] = r > 0.0 ? d * g : V{};
-      ++p;
-    }
-    out.offset[i + 1] = p;
-  }
-  out.j.resize(p);
-  out.rij.resize(p);
-  out.r.resize(p);
-  out.W.resize(p);
-  out.gradW.resize(p);
-}
-
-// Two parallel passes: count the pairs of each row, then fill the rows in place.
-template <class V, class K>
-void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
-                    double s2, const PeriodicX& per, PairListOf<V>& out) {
-  const int n = static_cast<int>(x.size());
-  out.offset[0] = 0;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k)
-      if (norm2(per.separation(x[i], x[cand.index[k]])) < s2) ++c;
-    out.offset[i + 1] = c;
-  }
-  for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-  const int total = out.offset[n];
+// Sizes a list for `total` pairs (capacity kept between builds).
+template <class V>
+void size_list(PairListOf<V>& out, std::size_t total) {
   out.j.resize(total);
   out.rij.resize(total);
   out.r.resize(total);
   out.W.resize(total);
   out.gradW.resize(total);
+}
+
+// Writes one pair into slot p of a list.
+template <class V>
+inline void put(PairListOf<V>& out, int p, int j, const V& d, double r, double w, const V& gw) {
+  out.j[p] = j;
+  out.rij[p] = d;
+  out.r[p] = r;
+  out.W[p] = w;
+  out.gradW[p] = gw;
+}
+
+// Serial: each pair is evaluated once, from the row of its lower index, and written to both
+// rows (x_j - x_i = -(x_i - x_j) and the kernel values are exact under the swap, so the
+// rows are the ones the parallel build gives). The candidate rows are symmetric and sorted
+// (cell search by distance), so row i's partners above i are the end of its row; a first
+// pass counts each pair into both rows of its list. Filling the rows in increasing i writes
+// every row's partners below it (from the earlier rows, in increasing order) before its own
+// partners above it: each row comes out sorted. `list(i, j)` picks the list of a pair (-1:
+// none) and is symmetric.
+template <class V, class K, class List>
+void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
+                  double s2, const PeriodicX& per, List&& list, PairListOf<V>* const* outs,
+                  int lists) {
+  const int n = static_cast<int>(x.size());
+  std::vector<int>& upper = outs[0]->upper_;
+  upper.resize(n);
+  for (int c = 0; c < lists; ++c) outs[c]->fill_.assign(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    const int* first = cand.index.data() + cand.offset[i];
+    const int* last = cand.index.data() + cand.offset[i + 1];
+    const int* k = first;
+    while (k < last && *k < i) ++k;
+    upper[i] = static_cast<int>(k - cand.index.data());
+    const V xi = x[i];
+    for (; k < last; ++k)
+      if (norm2(per.separation(xi, x[*k])) < s2) {
+        const int c = list(i, *k);
+        if (c < 0) continue;
+        int* count = outs[c]->fill_.data() + 1;
+        ++count[i];
+        ++count[*k];
+      }
+  }
+  for (int c = 0; c < lists; ++c) {
+    PairListOf<V>& out = *outs[c];
+    const int* count = out.fill_.data() + 1;
+    out.offset[0] = 0;
+    for (int i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + count[i];
+    size_list(out, static_cast<std::size_t>(out.offset[n]));
+    for (int i = 0; i < n; ++i) out.fill_[i] = out.offset[i];
+  }
+  for (int i = 0; i < n; ++i) {
+    const V xi = x[i];
+    for (int k = upper[i]; k < cand.offset[i + 1]; ++k) {
+      const int j = cand.index[k];
+      const V d = per.separation(xi, x[j]);
+      const double d2 = norm2(d);
+      if (d2 >= s2) continue;
+      const int c = list(i, j);
+      if (c < 0) continue;
+      const double r = std::sqrt(d2);
+      double w, g;
+      kernel.W_gradient(r, w, g);
+      const V gw = r > 0.0 ? d * g : V{};
+      PairListOf<V>& out = *outs[c];
+      put(out, out.fill_[i]++, j, d, r, w, gw);
+      put(out, out.fill_[j]++, i, -d, r, w, -gw);
+    }
+  }
+}
+
+// Two parallel passes: count the pairs of each row, then fill the rows in place.
+template <class V, class K, class List>
+void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
+                    double s2, const PeriodicX& per, List&& list, PairListOf<V>* const* outs,
+                    int lists) {
+  const int n = static_cast<int>(x.size());
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    int p = out.offset[i];
+    int count[kMaxPairLists] = {};
+    for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
+      const int j = cand.index[k];
+      if (norm2(per.separation(x[i], x[j])) >= s2) continue;
+      const int c = list(i, j);
+      if (c >= 0) ++count[c];
+    }
+    for (int c = 0; c < lists; ++c) outs[c]->offset[i + 1] = count[c];
+  }
+  for (int c = 0; c < lists; ++c) {
+    PairListOf<V>& out = *outs[c];
+    out.offset[0] = 0;
+    for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+    size_list(out, static_cast<std::size_t>(out.offset[n]));
+  }
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    int p[kMaxPairLists];
+    for (int c = 0; c < lists; ++c) p[c] = outs[c]->offset[i];
     for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
       const V d = per.separation(x[i], x[j]);
       const double d2 = norm2(d);
       if (d2 >= s2) continue;
+      const int c = list(i, j);
+      if (c < 0) continue;
       const double r = std::sqrt(d2);
       double w, g;
       kernel.W_gradient(r, w, g);
-      out.j[p] = j;
-      out.rij[p] = d;
-      out.r[p] = r;
-      out.W[p] = w;
-      out.gradW[p] = r > 0.0 ? d * g : V{};
-      ++p;
+      put(*outs[c], p[c]++, j, d, r, w, r > 0.0 ? d * g : V{});
     }
   }
 }
 
-template <class V, class K>
+template <class V, class K, class List>
 void build(const std::vector<V>& x, const NeighborRows& cand, const K& kernel, const PeriodicX& per,
-           PairListOf<V>& out) {
+           List&& list, PairListOf<V>* const* outs, int lists) {
   const int n = static_cast<int>(x.size());
   const double support = kernel.support();
   const double s2 = support * support;
-  out.offset.resize(n + 1);
-  if (run_serial(n)) build_serial(x, cand, kernel, s2, per, out);
-  else build_parallel(x, cand, kernel, s2, per, out);
-  out.W0 = kernel.W(0.0);
+  for (int c = 0; c < lists; ++c) {
+    outs[c]->offset.resize(n + 1);
+    outs[c]->W0 = kernel.W(0.0);
+  }
+  if (run_serial(n)) build_serial(x, cand, kernel, s2, per, list, outs, lists);
+  else build_parallel(x, cand, kernel, s2, per, list, outs, lists);
+}
+
+// The list of pair (i, j) from the groups of its particles.
+struct ByGroup {
+  const PairSplit& split;
+  int operator()(int i, int j) const {
+    return split.table[static_cast<std::size_t>((*split.group)[i]) * split.groups + (*split.group)[j]];
+  }
+};
+
+template <class V, class Kernel>
+void build_split(const std::vector<V>& x, const NeighborRows& candidates, const Kernel& kernel,
+                 const PairSplit& split, PairListOf<V>* const* lists, int count,
+                 const PeriodicX& period) {
+  if (count < 1 || count > kMaxPairLists)
+    throw std::invalid_argument("build_pairs: 1 to " + std::to_string(kMaxPairLists) + " lists");
+  if (split.group->size() != x.size() ||
+      split.table.size() != static_cast<std::size_t>(split.groups) * split.groups)
+    throw std::invalid_argument("build_pairs: a group per particle and a groups x groups table");
+  for (int a = 0; a < split.groups; ++a)
+    for (int b = 0; b < split.groups; ++b)
+      if (split.table[a * split.groups + b] != split.table[b * split.groups + a] ||
+          split.table[a * split.groups + b] >= count)
+        throw std::invalid_argument("build_pairs: the table of lists must be symmetric and name lists that exist");
+  std::visit([&](const auto& k) { build(x, candidates, k, period, ByGroup{split}, lists, count); },
+             kernel);
 }
 }  // namespace
 
 void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
                  const kernels::Kernel2& kernel, PairList& out, const PeriodicX& period) {
-  std::visit([&](const auto& k) { build(x, candidates, k, period, out); }, kernel);
+  PairList* outs[1] = {&out};
+  std::visit([&](const auto& k) { build(x, candidates, k, period, [](int, int) { return 0; }, outs, 1); },
+             kernel);
 }
 
 void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
                  const kernels::Kernel3& kernel, PairList3& out, const PeriodicX& period) {
-  std::visit([&](const auto& k) { build(x, candidates, k, period, out); }, kernel);
+  PairList3* outs[1] = {&out};
+  std::visit([&](const auto& k) { build(x, candidates, k, period, [](int, int) { return 0; }, outs, 1); },
+             kernel);
+}
+
+void build_pairs(const std::vector<Vec2>& x, const NeighborRows& candidates,
+                 const kernels::Kernel2& kernel, const PairSplit& split, PairList* const* lists,
+                 int count, const PeriodicX& period) {
+  build_split(x, candidates, kernel, split, lists, count, period);
+}
+
+void build_pairs(const std::vector<Vec3>& x, const NeighborRows& candidates,
+                 const kernels::Kernel3& kernel, const PairSplit& split, PairList3* const* lists,
+                 int count, const PeriodicX& period) {
+  build_split(x, candidates, kernel, split, lists, count, period);
 }
 
 }  // namespace sph::neighbors

@@ -8,9 +8,9 @@ namespace sph::neighbors {
 
 template <class V>
 void periodic_cell_search(const std::vector<V>& x, double radius, const PeriodicX& period,
-                          NeighborRows& out) {
+                          NeighborRows& out, CellSearchWork<V>& work) {
   if (!period.on()) {
-    cell_search(x, radius, out);
+    cell_search(x, radius, out, work);
     return;
   }
   if (period.length <= 2.0 * radius)
@@ -19,8 +19,10 @@ void periodic_cell_search(const std::vector<V>& x, double radius, const Periodic
                                 std::to_string(radius) + " m");
   const int n = static_cast<int>(x.size());
   // The particles, then their images across the nearer end.
-  std::vector<V> xa(x);
-  std::vector<int> owner(n);
+  std::vector<V>& xa = work.xa;
+  std::vector<int>& owner = work.owner;
+  xa = x;
+  owner.resize(n);
   for (int i = 0; i < n; ++i) owner[i] = i;
   const double lo = period.x0 + radius, hi = period.x0 + period.length - radius;
   for (int i = 0; i < n; ++i) {
@@ -36,11 +38,10 @@ void periodic_cell_search(const std::vector<V>& x, double radius, const Periodic
       owner.push_back(i);
     }
   }
-  NeighborRows all;
-  cell_search(xa, radius, all);
+  NeighborRows& all = work.all;
+  cell_search(xa, radius, all, work);
   out.offset.assign(n + 1, 0);
   out.index.clear();
-  out.index.reserve(all.offset[n]);
   for (int i = 0; i < n; ++i) {
     const std::size_t begin = out.index.size();
     for (int k = all.offset[i]; k < all.offset[i + 1]; ++k)
@@ -50,7 +51,9 @@ void periodic_cell_search(const std::vector<V>& x, double radius, const Periodic
   }
 }
 
-template void periodic_cell_search(const std::vector<Vec2>&, double, const PeriodicX&, NeighborRows&);
-template void periodic_cell_search(const std::vector<Vec3>&, double, const PeriodicX&, NeighborRows&);
+template void periodic_cell_search(const std::vector<Vec2>&, double, const PeriodicX&, NeighborRows&,
+                                   CellSearchWork<Vec2>&);
+template void periodic_cell_search(const std::vector<Vec3>&, double, const PeriodicX&, NeighborRows&,
+                                   CellSearchWork<Vec3>&);
 
 }  // namespace sph::neighbors

@@ -42,6 +42,12 @@ struct PeriodicX {
 // their images within `radius` of either end); rows sorted by index. Needs length > 2 radius.
 template <class V>
 void periodic_cell_search(const std::vector<V>& x, double radius, const PeriodicX& period,
-                          NeighborRows& out);
+                          NeighborRows& out, CellSearchWork<V>& work);
+template <class V>
+void periodic_cell_search(const std::vector<V>& x, double radius, const PeriodicX& period,
+                          NeighborRows& out) {
+  CellSearchWork<V> work;
+  periodic_cell_search(x, radius, period, out, work);
+}
 
 }  // namespace sph::neighbors

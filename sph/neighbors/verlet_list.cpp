@@ -18,7 +18,7 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
     rebuild = worst > limit2;
   }
   if (!rebuild) return false;
-  periodic_cell_search(x, radius_ + skin_, period_, rows_);
+  periodic_cell_search(x, radius_ + skin_, period_, rows_, work_);
   if (skip && !skip->empty()) {
     // In place: each row keeps its candidates that are not both flagged, in their order.
     const char* f = skip->data();

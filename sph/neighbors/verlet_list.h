@@ -35,6 +35,7 @@ class VerletListOf {
   PeriodicX period_;
   std::vector<V> x_at_build_;
   NeighborRows rows_;
+  CellSearchWork<V> work_;
 };
 
 using VerletList = VerletListOf<Vec2>;

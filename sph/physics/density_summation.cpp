@@ -1,5 +1,7 @@
 #include "sph/physics/density_summation.h"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <variant>
 
@@ -30,7 +32,9 @@ void density_summation_normalised(const neighbors::PairListOf<V>& pl,
                                   const std::vector<double>& m,
                                   const std::vector<double>& rho_old, std::vector<double>& rho) {
   const int n = pl.size();
-  std::vector<double> out(n);
+  if (&rho == &rho_old) throw std::invalid_argument("density_summation_normalised: rho aliases rho_old");
+  rho.resize(n);
+  std::vector<double>& out = rho;
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     double s = m[i] * pl.W0;
@@ -42,7 +46,6 @@ void density_summation_normalised(const neighbors::PairListOf<V>& pl,
     }
     out[i] = s / shepard;
   }
-  rho.swap(out);
 }
 
 template void density_summation_normalised(const neighbors::PairListOf<Vec2>&,

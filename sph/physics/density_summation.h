@@ -11,6 +11,7 @@ namespace sph::physics {
 template <class V>
 void density_summation(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
                        std::vector<double>& rho_out);
+// (rho_out must not be rho_old.)
 template <class V>
 void density_summation_normalised(const neighbors::PairListOf<V>& pairs,
                                   const std::vector<double>& m,

@@ -1,6 +1,5 @@
 #include "sph/physics/pressure_poisson.h"
 
-#include <Eigen/IterativeLinearSolvers>
 
 #include "sph/neighbors/parallel_threshold.h"
 
@@ -42,18 +41,12 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
   st.unknowns = nu;
   if (nu == 0) return st;
 
-  // The matrix is assembled directly in compressed column form. It is symmetric (A_ij is
-  // computed from the same pair values on either side), so column ri holds the entries of
-  // particle i's row; pair rows are sorted by index and the unknown numbering is monotone,
-  // so each column comes out sorted, with the diagonal placed between the neighbours before
-  // and after i -- the same arrays as setFromTriplets gave, without the triplets and sort.
-  b_.resize(nu);
-  x_.resize(nu);
-  Eigen::VectorXd& b = b_;
-  Eigen::VectorXd& x = x_;
-  Eigen::SparseMatrix<double>& K = K_;
-  K.resize(nu, nu);
-  int* outer = K.outerIndexPtr();
+  // The matrix is assembled directly in compressed rows, into storage kept between steps. It
+  // is symmetric (A_ij is computed from the same pair values on either side); pair rows are
+  // sorted by index and the unknown numbering is monotone, so each row comes out sorted, with
+  // the diagonal placed between the neighbours before and after i.
+  outer_.resize(nu + 1);
+  int* outer = outer_.data();
   outer[0] = 0;
   for (int i = 0; i < n; ++i) {
     const int ri = row_[i];
@@ -62,9 +55,14 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) c += row_[pl.j[k]] >= 0;
     outer[ri + 1] = outer[ri] + c;
   }
-  K.resizeNonZeros(outer[nu]);
-  int* inner = K.innerIndexPtr();
-  double* value = K.valuePtr();
+  inner_.resize(outer[nu]);
+  value_.resize(outer[nu]);
+  b_.resize(nu);
+  x_.resize(nu);
+  int* inner = inner_.data();
+  double* value = value_.data();
+  double* b = b_.data();
+  double* x = x_.data();
 #pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     const int ri = row_[i];
@@ -104,49 +102,19 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
     x[ri] = p[i];
   }
 
-  // Eigen's sparse products start an OpenMP team past 20000 non-zeros; the system of a small
-  // scene is solved serially, like the particle loops around it.
-  struct SerialEigen {
-    int saved = 0;
-    explicit SerialEigen(bool on) {
-      if (!on) return;
-      saved = Eigen::nbThreads();
-      Eigen::setNbThreads(1);
-    }
-    ~SerialEigen() {
-      if (saved > 0) Eigen::setNbThreads(saved);
-    }
-  } serial_eigen(n < kParallelMinParticles);
-
+  const SymmetricRows K{nu, outer, inner, value};
   if (amg_) {
     const AmgStats a = amg_solver_.solve(K, b, x, tolerance, max_iterations);
     st.iterations = a.iterations;
     st.residual = a.residual;
     st.converged = a.converged;
-    for (int i = 0; i < n; ++i)
-      if (row_[i] >= 0) p[i] = x[row_[i]];
-    extend_to_dry_walls(in, p);
-    return st;
-  }
-  Solver& cg = solver_;
-  cg.setTolerance(tolerance);
-  cg.setMaxIterations(max_iterations);
-  cg.compute(K);
-  if (cg.info() != Eigen::Success) {
-    // Incomplete Cholesky failed to factorise: fall back to the diagonal preconditioner.
-    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper> jcg;
-    jcg.setTolerance(tolerance);
-    jcg.setMaxIterations(max_iterations);
-    jcg.compute(K);
-    x = jcg.solveWithGuess(b, x);
-    st.iterations = static_cast<int>(jcg.iterations());
-    st.residual = jcg.error();
-    st.converged = jcg.info() == Eigen::Success;
   } else {
-    x = cg.solveWithGuess(b, x);
-    st.iterations = static_cast<int>(cg.iterations());
-    st.residual = cg.error();
-    st.converged = cg.info() == Eigen::Success;
+    // ICCG; an IC(0) that breaks down leaves the diagonal preconditioner.
+    solver_.factorize(K);
+    const CgStats c = solver_.solve(K, b, x, tolerance, max_iterations);
+    st.iterations = c.iterations;
+    st.residual = c.residual;
+    st.converged = c.converged;
   }
   for (int i = 0; i < n; ++i)
     if (row_[i] >= 0) p[i] = x[row_[i]];

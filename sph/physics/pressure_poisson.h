@@ -5,8 +5,8 @@
 // V_j = m_j / rho_j. Multiplying row i by V_i makes the matrix symmetric (entries
 // V_i V_j 4/(rho_i + rho_j) F_ij), and the Dirichlet condition p = 0 on free-surface particles
 // (eq. 2.115) makes it positive definite, so the book's incomplete-Cholesky conjugate gradient
-// (ICCG) applies as it is: Eigen's ConjugateGradient with IncompleteCholesky, in the particle
-// order (the lattice order of discretize keeps the factor narrow).
+// (ICCG) applies as it is: IC(0) (physics/conjugate_gradient_ic0.h), in the particle order
+// (the lattice order of discretize keeps neighbours close).
 //
 // Unknowns:
 //  - material particles not on the free surface, with the source
@@ -18,13 +18,12 @@
 //    i.e. the pressure minus its hydrostatic part is the harmonic extension of the material's
 //    into the wall. Only the right-hand side differs from a fluid row, so the matrix stays
 //    symmetric. Dry walls hold p = 0.
-#include <Eigen/IterativeLinearSolvers>
-#include <Eigen/Sparse>
 #include <string>
 #include <vector>
 
 #include "sph/neighbors/pair_list.h"
 #include "sph/particles/particle_set.h"
+#include "sph/physics/conjugate_gradient_ic0.h"
 #include "sph/physics/pressure_solver_amg.h"
 
 namespace sph::physics {
@@ -69,15 +68,11 @@ class PressurePoisson {
 
   // The ICCG solver of the book, kept with the matrix and vectors between solves so that
   // their storage is reused.
-  using Solver =
-      Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-                               Eigen::IncompleteCholesky<double, Eigen::Lower,
-                                                         Eigen::NaturalOrdering<int>>>;
   std::vector<int> row_;
   std::vector<char> wet_;
-  Eigen::SparseMatrix<double> K_;
-  Eigen::VectorXd b_, x_;
-  Solver solver_;
+  std::vector<int> outer_, inner_;   // the matrix (physics/symmetric_rows.h)
+  std::vector<double> value_, b_, x_;
+  ConjugateGradientIC0 solver_;
   bool amg_ = false;
   AmgSolver amg_solver_;
 };

@@ -38,35 +38,35 @@ void AmgSolver::release() {
   matrix_ = rhs_ = sol_ = nullptr;
 }
 
-AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
-                          Eigen::VectorXd& x, double tolerance, int max_iterations) {
+AmgStats AmgSolver::solve(const SymmetricRows& K, const double* b, double* x, double tolerance,
+                          int max_iterations) {
   return solve(K, &b, &x, 1, tolerance, max_iterations);
 }
 
-AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd* b,
-                          Eigen::VectorXd* x, int count, double tolerance, int max_iterations) {
+AmgStats AmgSolver::solve(const SymmetricRows& K, const double* const* b, double* const* x,
+                          int count, double tolerance, int max_iterations) {
   ensure_mpi();
   release();
   AmgStats st;
-  const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(K.rows());
+  const HYPRE_BigInt n = static_cast<HYPRE_BigInt>(K.n);
   if (n == 0) {
     st.converged = true;
     return st;
   }
-  // K is symmetric and stored column by column: its columns are its rows.
   HYPRE_IJMatrix A;
   HYPRE_IJMatrixCreate(MPI_COMM_WORLD, 0, n - 1, 0, n - 1, &A);
   HYPRE_IJMatrixSetObjectType(A, HYPRE_PARCSR);
   std::vector<HYPRE_Int> sizes(static_cast<std::size_t>(n));
   for (HYPRE_BigInt c = 0; c < n; ++c)
-    sizes[c] = static_cast<HYPRE_Int>(K.outerIndexPtr()[c + 1] - K.outerIndexPtr()[c]);
+    sizes[c] = static_cast<HYPRE_Int>(K.outer[c + 1] - K.outer[c]);
   HYPRE_IJMatrixSetRowSizes(A, sizes.data());
   HYPRE_IJMatrixInitialize(A);
-  std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n)), cols(K.nonZeros());
+  const int nonzeros = K.outer[n];
+  std::vector<HYPRE_BigInt> rows(static_cast<std::size_t>(n)), cols(nonzeros);
   std::iota(rows.begin(), rows.end(), HYPRE_BigInt{0});
-  for (Eigen::Index k = 0; k < K.nonZeros(); ++k) cols[k] = K.innerIndexPtr()[k];
+  for (int k = 0; k < nonzeros; ++k) cols[k] = K.inner[k];
   HYPRE_IJMatrixSetValues(A, static_cast<HYPRE_Int>(n), sizes.data(), rows.data(), cols.data(),
-                          K.valuePtr());
+                          K.value);
   HYPRE_IJMatrixAssemble(A);
   matrix_ = A;
 
@@ -79,7 +79,7 @@ AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::Vec
     HYPRE_IJVectorAssemble(v);
     return v;
   };
-  HYPRE_IJVector bv = vector(b[0].data()), xv = vector(x[0].data());
+  HYPRE_IJVector bv = vector(b[0]), xv = vector(x[0]);
   rhs_ = bv;
   sol_ = xv;
   HYPRE_ParCSRMatrix pA;
@@ -107,8 +107,8 @@ AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::Vec
   st.converged = true;
   for (int q = 0; q < count; ++q) {
     if (q > 0) {  // the next right-hand side and warm start into the same vectors
-      HYPRE_IJVectorSetValues(bv, static_cast<HYPRE_Int>(n), rows.data(), b[q].data());
-      HYPRE_IJVectorSetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q].data());
+      HYPRE_IJVectorSetValues(bv, static_cast<HYPRE_Int>(n), rows.data(), b[q]);
+      HYPRE_IJVectorSetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q]);
     }
     const HYPRE_Int failed = HYPRE_ParCSRPCGSolve(pcg, pA, pb, px);
     HYPRE_Int it = 0;
@@ -116,7 +116,7 @@ AmgStats AmgSolver::solve(const Eigen::SparseMatrix<double>& K, const Eigen::Vec
     HYPRE_PCGGetNumIterations(pcg, &it);
     HYPRE_PCGGetFinalRelativeResidualNorm(pcg, &res);
     HYPRE_ClearAllErrors();
-    HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q].data());
+    HYPRE_IJVectorGetValues(xv, static_cast<HYPRE_Int>(n), rows.data(), x[q]);
     st.iterations = std::max(st.iterations, static_cast<int>(it));
     st.residual = std::max(st.residual, static_cast<double>(res));
     st.converged = st.converged && !failed && res <= tolerance && it < max_iterations;

@@ -6,7 +6,7 @@
 // 10^6 particles); multigrid needs about as many at any size, and pays a setup per solve.
 // hypre is built on MPI: the first solve initialises it for this one process (no mpirun
 // needed) and it is finalised at exit.
-#include <Eigen/Sparse>
+#include "sph/physics/symmetric_rows.h"
 
 namespace sph::physics {
 
@@ -22,14 +22,14 @@ class AmgSolver {
   AmgSolver(const AmgSolver&) = delete;
   AmgSolver& operator=(const AmgSolver&) = delete;
   ~AmgSolver();
-  // Solves K x = b for a symmetric positive definite K (both triangles stored), x holding
-  // the warm start on entry.
-  AmgStats solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
-                 Eigen::VectorXd& x, double tolerance, int max_iterations);
+  // Solves K x = b for a symmetric positive definite K (n values each), x holding the warm
+  // start on entry.
+  AmgStats solve(const SymmetricRows& K, const double* b, double* x, double tolerance,
+                 int max_iterations);
   // The same for `count` right-hand sides b[0..count) with one setup (the components of the
   // implicit viscous step); the statistics are the worst over them.
-  AmgStats solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd* b,
-                 Eigen::VectorXd* x, int count, double tolerance, int max_iterations);
+  AmgStats solve(const SymmetricRows& K, const double* const* b, double* const* x, int count,
+                 double tolerance, int max_iterations);
 
  private:
   void release();

@@ -1,12 +1,15 @@
 #include "sph/physics/viscosity_implicit.h"
 
 #include "sph/physics/pressure_solver_amg.h"
+#include "sph/physics/conjugate_gradient_ic0.h"
 
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 
+#include "sph/neighbors/parallel_threshold.h"
 #include "sph/physics/wall_geometry.h"
 
 namespace sph::physics {
@@ -19,46 +22,76 @@ namespace {
 // the same run (runout and rear travel equal to 2e-5 relative) in half the wall time (126 s
 // against 250 s), so 3D always takes the iterative path.
 constexpr int kDirectLimit = 200000;
+// The iterative path's budget (2D): an IC(0) iteration on these rows costs about a sixtieth
+// of a factorisation (Hamada's box, 2,336 unknowns).
+constexpr int kIterativeBudget = 60;
+// Solves that go straight to the factorisation after the budget was exhausted once.
+constexpr int kDirectStreak = 20;
+
+// d = diag(A)^-1/2: D^-1/2 A D^-1/2 has a unit diagonal.
+Eigen::VectorXd jacobi_scale(const SymmetricRows& A) {
+  Eigen::VectorXd d(A.n);
+  for (int i = 0; i < A.n; ++i) {
+    double a = 0.0;
+    for (int k = A.outer[i]; k < A.outer[i + 1]; ++k)
+      if (A.inner[k] == i) a = A.value[k];
+    d[i] = 1.0 / std::sqrt(a);
+  }
+  return d;
+}
 }  // namespace
 
 template <int D>
-ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, double dt,
-                                             double tolerance, int max_iterations,
-                                             std::vector<Vec<D>>& u) {
+ImplicitViscosityStats ImplicitViscousSolver<D>::step(const ViscosityInputOf<D>& in, double dt,
+                                                      double tolerance, int max_iterations,
+                                                      std::vector<Vec<D>>& u) {
   using V = Vec<D>;
   const ParticleSetOf<D>& s = in.particles;
   const neighbors::PairListOf<V>& pl = in.pairs;
   const int n = s.size();
   const double eta2 = 0.01 * in.h * in.h;
-  std::vector<int> row(n, -1);
+  std::vector<int>& row = row_;
+  row.assign(n, -1);
   int nu = 0;
   for (int i = 0; i < n; ++i)
     if (!s.is_boundary(i)) row[i] = nu++;
   ImplicitViscosityStats st;
   if (nu == 0) return st;
 
-  std::vector<int> start(n + 1, 0);
+  // The matrix in compressed columns, assembled in place: it is symmetric, so column ri
+  // holds particle i's row; pair rows are sorted by index and the unknown numbering is
+  // monotone, so each column comes out sorted with the diagonal placed among its neighbours
+  // (the arrays setFromTriplets would give).
+  outer_.resize(nu + 1);
+  int* outer = outer_.data();
+  outer[0] = 0;
   for (int i = 0; i < n; ++i) {
-    int c = 0;
-    if (row[i] >= 0) {
-      c = 1;
-      for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) c += row[pl.j[k]] >= 0;
-    }
-    start[i + 1] = start[i] + c;
+    const int ri = row[i];
+    if (ri < 0) continue;
+    int c = 1;
+    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) c += row[pl.j[k]] >= 0;
+    outer[ri + 1] = outer[ri] + c;
   }
-  std::vector<Eigen::Triplet<double>> trip(start[n]);
-  Eigen::VectorXd b[D], guess[D];
+  inner_.resize(outer[nu]);
+  value_.resize(outer[nu]);
+  int* inner = inner_.data();
+  double* value = value_.data();
+  double* b[D];
+  double* sol[D];
   for (int a = 0; a < D; ++a) {
-    b[a].resize(nu);
-    guess[a].resize(nu);
+    b_[a].resize(nu);
+    sol_[a].resize(nu);
+    b[a] = b_[a].data();
+    sol[a] = sol_[a].data();
   }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
   for (int i = 0; i < n; ++i) {
     const int ri = row[i];
     if (ri < 0) continue;
     double diag = s.m[i];
     V rhs = u[i] * s.m[i];
-    int t = start[i] + 1;
+    int t = outer[ri];
+    int tdiag = -1;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
       const int j = pl.j[k];
       if (!in.viscous_walls && s.is_boundary(j)) continue;
@@ -71,44 +104,78 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
         rhs += s.v[j] * (c * beta);
       } else {
         diag += c;
-        trip[t++] = Eigen::Triplet<double>(ri, row[j], -c);
+        const int rj = row[j];
+        if (tdiag < 0 && rj > ri) tdiag = t++;
+        inner[t] = rj;
+        value[t] = -c;
+        ++t;
       }
     }
+    if (tdiag < 0) tdiag = t++;
     if (in.drag && in.drag->k[i] > 0) {
       // Coulomb wall drag (wall_friction_coulomb.h), implicit: m_i du/dt = -k_i (u_i - v_wall).
       const double kd = dt * in.drag->impulse_factor * in.drag->k[i];
       diag += kd;
       rhs += in.drag->v_wall[i] * kd;
     }
-    trip[start[i]] = Eigen::Triplet<double>(ri, ri, diag);
+    inner[tdiag] = ri;
+    value[tdiag] = diag;
     for (int a = 0; a < D; ++a) {
       b[a][ri] = rhs[a];
-      guess[a][ri] = u[i][a];
+      sol[a][ri] = u[i][a];   // the guess of the iterative solvers
     }
   }
-  Eigen::SparseMatrix<double> A(nu, nu);
-  A.setFromTriplets(trip.begin(), trip.end());
-  Eigen::VectorXd sol[D];
+  const SymmetricRows K{nu, outer, inner, value};
+  const Eigen::Map<const Eigen::SparseMatrix<double>> A(nu, nu, outer[nu], outer, inner, value);
   bool solved = false;
   if (in.amg) {
     // CG with BoomerAMG on the Jacobi-scaled system (unit diagonal: the cap's ten decades of
     // viscosity become the off-diagonal spread, which the algebraic coarsening follows); one
     // setup serves the components. Not converged: the solvers below take over.
-    Eigen::VectorXd d = A.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::VectorXd d = jacobi_scale(K);
     Eigen::SparseMatrix<double> As = d.asDiagonal() * A * d.asDiagonal();
     Eigen::VectorXd bs[D], ys[D];
+    const double* bp[D];
+    double* yp[D];
     for (int a = 0; a < D; ++a) {
-      bs[a] = d.cwiseProduct(b[a]);
-      ys[a] = guess[a].cwiseQuotient(d);
+      bs[a] = d.cwiseProduct(Eigen::Map<const Eigen::VectorXd>(b[a], nu));
+      ys[a] = Eigen::Map<const Eigen::VectorXd>(sol[a], nu).cwiseQuotient(d);
+      bp[a] = bs[a].data();
+      yp[a] = ys[a].data();
     }
     AmgSolver amg;
-    const AmgStats a = amg.solve(As, bs, ys, D, tolerance, max_iterations);
+    const AmgStats a = amg.solve(rows_of(As), bp, yp, D, tolerance, max_iterations);
     if (a.converged) {
-      for (int c = 0; c < D; ++c) sol[c] = d.cwiseProduct(ys[c]);
+      for (int c = 0; c < D; ++c) Eigen::Map<Eigen::VectorXd>(sol[c], nu) = d.cwiseProduct(ys[c]);
       st.iterations = a.iterations;
       st.residual = a.residual;
       st.converged = true;
       solved = true;
+    }
+  }
+  if (!solved && D == 2 && direct_left_ > 0) {
+    --direct_left_;
+  } else if (!solved && D == 2) {
+    // IC(0) CG from the current velocities, on the budget (see the header). The factor is
+    // invariant under the symmetric scaling of the matrix, so it is taken unscaled.
+    cg_.factorize(K);
+    const int budget = nu <= kDirectLimit ? std::min(max_iterations, kIterativeBudget) : max_iterations;
+    const CgStats c = cg_.solve(K, b, sol, D, tolerance, budget);
+    const bool ok = c.converged;
+    const int it = c.iterations;
+    const double res = c.residual;
+    if (ok) {
+      solved = true;
+      st.iterations = it;
+      st.residual = res;
+      st.converged = true;
+    } else if (nu <= kDirectLimit) {
+      direct_left_ = kDirectStreak;   // the factorisation below solves from scratch
+    } else {
+      solved = true;   // no factorisation at this size: the iterative result stands
+      st.iterations = it;
+      st.residual = res;
+      st.converged = false;
     }
   }
   if (!solved && nu <= kDirectLimit && D == 2) {
@@ -119,15 +186,17 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
     if (ldlt.info() == Eigen::Success) {
       solved = true;
       for (int a = 0; a < D; ++a) {
-        sol[a] = ldlt.solve(b[a]);
-        solved = solved && ldlt.info() == Eigen::Success && sol[a].allFinite();
+        Eigen::Map<Eigen::VectorXd> x(sol[a], nu);
+        x = ldlt.solve(Eigen::Map<const Eigen::VectorXd>(b[a], nu));
+        solved = solved && ldlt.info() == Eigen::Success && x.allFinite();
       }
       if (solved) {
         st.iterations = 1;
         st.residual = 0.0;
-        for (int a = 0; a < D; ++a)
-          st.residual = std::max(st.residual,
-                                 (A * sol[a] - b[a]).norm() / std::max(b[a].norm(), 1e-300));
+        for (int a = 0; a < D; ++a) {
+          const Eigen::Map<const Eigen::VectorXd> x(sol[a], nu), ba(b[a], nu);
+          st.residual = std::max(st.residual, (A * x - ba).norm() / std::max(ba.norm(), 1e-300));
+        }
         st.converged = true;
         st.direct = true;
       }
@@ -136,7 +205,7 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
   if (!solved) {
     // Conjugate gradients on the Jacobi-scaled system: the scaling D^-1/2 A D^-1/2 makes
     // the diagonal one, so the incomplete Cholesky of the scaled matrix needs no shift.
-    Eigen::VectorXd d = A.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::VectorXd d = jacobi_scale(K);
     Eigen::SparseMatrix<double> As = d.asDiagonal() * A * d.asDiagonal();
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
                              Eigen::IncompleteCholesky<double, Eigen::Lower,
@@ -153,7 +222,12 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
       st.residual = std::max(st.residual, cg.error());
       st.converged = st.converged && cg.info() == Eigen::Success;
     };
-    for (int a = 0; a < D; ++a) solve(b[a], guess[a], sol[a]);
+    for (int a = 0; a < D; ++a) {
+      const Eigen::VectorXd x0 = Eigen::Map<const Eigen::VectorXd>(sol[a], nu);
+      Eigen::VectorXd x;
+      solve(Eigen::Map<const Eigen::VectorXd>(b[a], nu), x0, x);
+      Eigen::Map<Eigen::VectorXd>(sol[a], nu) = x;
+    }
   }
   for (int i = 0; i < n; ++i)
     if (row[i] >= 0)
@@ -161,6 +235,16 @@ ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, doub
   return st;
 }
 
+template <int D>
+ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, double dt,
+                                             double tolerance, int max_iterations,
+                                             std::vector<Vec<D>>& u) {
+  ImplicitViscousSolver<D> solver;
+  return solver.step(in, dt, tolerance, max_iterations, u);
+}
+
+template class ImplicitViscousSolver<2>;
+template class ImplicitViscousSolver<3>;
 template ImplicitViscosityStats implicit_viscous_step<2>(const ViscosityInputOf<2>&, double,
                                                          double, int, std::vector<Vec2>&);
 template ImplicitViscosityStats implicit_viscous_step<3>(const ViscosityInputOf<3>&, double,

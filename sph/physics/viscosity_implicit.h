@@ -8,21 +8,26 @@
 // side only, so the matrix is symmetric positive definite and conjugate gradients apply; one
 // factorisation serves both velocity components.
 //
-// The solver is a sparse Cholesky factorisation (Eigen SimplicialLDLT) up to 2e5 unknowns in 2D
-// and preconditioned conjugate gradients beyond, in 3D (where the factor fills too much), or if
-// the factorisation fails. Why direct: the
+// The solver, in 2D: conjugate gradients preconditioned by IC(0) (conjugate_gradient_ic0.h)
+// from the current velocities, on a budget of iterations, and past it a sparse Cholesky
+// factorisation (Eigen SimplicialLDLT, AMD ordering) up to 2e5 unknowns; in 3D (where the
+// factor fills too much) Eigen's incomplete-Cholesky CG on the scaled matrix. Why both: the
 // Bingham cap eta_max makes the system's condition number about 1 + dt eta_max / (rho h^2)
 // times the graph-Laplacian spread, 1e6..1e12 for the book's cases, and the equivalent viscosity
 // jumps by up to ten decades between neighbours at a yield surface. CG then needs hundreds to
 // thousands of iterations per step, and the iteration count (hence the step's cost) follows
 // the yield state. A factorisation costs the same at any conditioning and returns the solution
 // to rounding (measured on a 1600-particle yield slump at eta_max = 1e8, 600 steps: 10 s
-// direct, 8 s with the scaled ICCG below, the same deposit; on a 1800-particle block with
+// direct, 8 s with a scaled ICCG, the same deposit; on a 1800-particle block with
 // mu jumping between 1 and 1e10 Pa s, the CG solution at tolerance 1e-8 and the direct one
-// agree to 1e-9 m/s), so the step's cost no longer depends on eta_max. The CG fallback runs on the Jacobi-scaled matrix
-// D^-1/2 A D^-1/2 (unit diagonal), whose incomplete Cholesky factor exists without shifts.
+// agree to 1e-9 m/s), so the step's cost no longer depends on eta_max. A moderate contrast
+// (a constant viscosity, as Hamada's 2100 Pa s in book 6.3) converges in about ten
+// iterations, several times cheaper than the factorisation. The budget is about the cost of
+// one factorisation; a system that exhausts it goes to the factorisation, and so do the next
+// kDirectStreak solves of the same solver, before the iterative path is tried again.
 #include <vector>
 
+#include "sph/physics/conjugate_gradient_ic0.h"
 #include "sph/physics/viscosity_morris.h"
 
 namespace sph::physics {
@@ -34,7 +39,23 @@ struct ImplicitViscosityStats {
   bool direct = false;      // solved by the sparse Cholesky factorisation
 };
 
-// On entry u holds u^n + dt * (explicit accelerations) for material particles; on return u*.
+// Keeps the matrix, the factor and the vectors between steps (no allocation once the sizes
+// settle) and which path the last solves took.
+template <int D>
+class ImplicitViscousSolver {
+ public:
+  // On entry u holds u^n + dt * (explicit accelerations) for material particles; on return u*.
+  ImplicitViscosityStats step(const ViscosityInputOf<D>& in, double dt, double tolerance,
+                              int max_iterations, std::vector<Vec<D>>& u);
+
+ private:
+  std::vector<int> row_, outer_, inner_;   // the matrix (physics/symmetric_rows.h)
+  std::vector<double> value_, b_[D], sol_[D];
+  ConjugateGradientIC0 cg_;
+  int direct_left_ = 0;   // solves still to take the factorisation directly
+};
+
+// One step with a fresh solver (tests, single calls).
 template <int D>
 ImplicitViscosityStats implicit_viscous_step(const ViscosityInputOf<D>& in, double dt,
                                              double tolerance, int max_iterations,

@@ -126,7 +126,7 @@ void ProjectionISPHOf<D>::viscous_predictor(Particles& s, double dt, StepReport&
     // never comes to rest. Each half carries its half of g: a second half without forcing
     // would damp a flow driven past yield (Poiseuille) back to rest every step.
     for (int i = 0; i < n; ++i) ustar_[i] = s.is_boundary(i) ? s.v[i] : s.v[i] + g_ * (0.5 * dt);
-    auto st = physics::implicit_viscous_step(vin, 0.5 * dt, 1e-8, 5000, ustar_);
+    auto st = viscous_solver_.step(vin, 0.5 * dt, 1e-8, 5000, ustar_);
     report.implicit_iterations = st.iterations;
     // The gauges feel the viscous force of the implicit velocities.
     if (!gauge_force_.empty()) {
@@ -226,7 +226,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
     vin.amg = p_.viscous_solver == "amg";
     for (int i = 0; i < n; ++i)
       if (!s.is_boundary(i)) vnew[i] += g_ * (0.5 * dt);
-    auto st = physics::implicit_viscous_step(vin, 0.5 * dt, 1e-8, 5000, vnew);
+    auto st = viscous_solver_.step(vin, 0.5 * dt, 1e-8, 5000, vnew);
     if (coulomb && !gauge_force_.empty())
       physics::add_wall_drag_gauge_force(drag_, vnew, gauge_force_);
     report.implicit_iterations = std::max(report.implicit_iterations, st.iterations);

@@ -25,6 +25,7 @@
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
 #include "sph/physics/pressure_poisson.h"
+#include "sph/physics/viscosity_implicit.h"
 #include "sph/physics/viscosity_law.h"
 #include "sph/physics/wall_friction_coulomb.h"
 #include "sph/physics/body_force.h"
@@ -73,6 +74,7 @@ class ProjectionISPHOf : public SchemeOf<D> {
   physics::WallDragOf<D> drag_;
   double max_acc_ = 0.0;
   bool implicit_used_ = false;
+  physics::ImplicitViscousSolver<D> viscous_solver_;
 };
 using ProjectionISPH = ProjectionISPHOf<2>;
 using ProjectionISPH3 = ProjectionISPHOf<3>;

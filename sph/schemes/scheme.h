@@ -25,7 +25,9 @@ struct StepReport {
 // The stable step of the current state and which limit sets it (book eq. 2.108).
 struct StepBound {
   double dt = 0.0;
-  std::string limit;   // "CFL", "force", "viscous", "elastic wave", ...
+  // "CFL", "force", "viscous", "elastic wave", ...: a string literal (the bound is taken at
+  // every step, and a literal costs no allocation).
+  const char* limit = "none";
 };
 
 // A number as the term lists print it (shortest form of operator<<: 0.1, 5.84e+06).

@@ -1,6 +1,7 @@
 #include "sph/schemes/soil_water_coupled.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -24,31 +25,6 @@ namespace sph::schemes {
 
 namespace {
 constexpr char kWall = 0, kWater = 1, kSoil = 2;
-
-// The rows of `all` whose pairs `keep(i, j)` accepts, with their kernel values.
-template <class V, class Keep>
-void filter_pairs(const neighbors::PairListOf<V>& all, Keep keep, neighbors::PairListOf<V>& out) {
-  const int n = all.size();
-  out.offset.assign(n + 1, 0);
-  out.j.clear();
-  out.rij.clear();
-  out.r.clear();
-  out.W.clear();
-  out.gradW.clear();
-  out.W0 = all.W0;
-  for (int i = 0; i < n; ++i) {
-    for (int k = all.offset[i]; k < all.offset[i + 1]; ++k) {
-      const int j = all.j[k];
-      if (!keep(i, j)) continue;
-      out.j.push_back(j);
-      out.rij.push_back(all.rij[k]);
-      out.r.push_back(all.r[k]);
-      out.W.push_back(all.W[k]);
-      out.gradW.push_back(all.gradW[k]);
-    }
-    out.offset[i + 1] = static_cast<int>(out.j.size());
-  }
-}
 }  // namespace
 
 template <int D>
@@ -141,17 +117,10 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
 template <int D>
 void SoilWaterCoupledOf<D>::build_pairs(const Particles& s) {
   verlet_.update(s.x, &wall_mask_);
-  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, all_, period_);
-  const std::vector<char>& ph = phase_;
-  filter_pairs(all_, [&](int i, int j) {
-    return (ph[i] == kWater && ph[j] != kSoil) || (ph[i] == kWall && ph[j] == kWater);
-  }, water_);
-  filter_pairs(all_, [&](int i, int j) {
-    return (ph[i] == kSoil && ph[j] != kWater) || (ph[i] == kWall && ph[j] == kSoil);
-  }, soil_);
-  filter_pairs(all_, [&](int i, int j) {
-    return (ph[i] == kWater && ph[j] == kSoil) || (ph[i] == kSoil && ph[j] == kWater);
-  }, cross_);
+  // Each pair evaluated once, into the list of its two phases: a phase with itself and the
+  // walls (water_, soil_), the two phases (cross_); wall-wall pairs are not candidates.
+  neighbors::PairListOf<V>* lists[3] = {&water_, &soil_, &cross_};
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, split_, lists, 3, period_);
 }
 
 template <int D>
@@ -292,7 +261,7 @@ StepBound SoilWaterCoupledOf<D>::stable_step(const Particles& s) const {
   in.acceleration = std::max(body_.largest(), max_acc_);
   in.explicit_viscosity = false;
   StepBound b = time_step_bound(in);
-  if (b.limit.rfind("CFL", 0) == 0)
+  if (std::strncmp(b.limit, "CFL", 3) == 0)
     b.limit = c_soil > eos_.c0 ? (c_soil < c_soil_ ? "soil elastic wave CFL 0.4 h/(c + |v|), decayed modulus"
                                                    : "soil elastic wave CFL 0.4 h/(c + |v|)")
                                 : "water sound speed CFL 0.4 h/(c0 + |v|)";

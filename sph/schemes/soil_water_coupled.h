@@ -101,7 +101,9 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   double time_ = 0.0;           // the time of the state (the last step's end)
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
   neighbors::VerletListOf<V> verlet_;
-  neighbors::PairListOf<V> all_, water_, soil_, cross_;
+  neighbors::PairListOf<V> water_, soil_, cross_;
+  // Pair (i, j) by the phases (0 wall, 1 water, 2 soil): list 0 water_, 1 soil_, 2 cross_.
+  neighbors::PairSplit split_{&phase_, 3, {-1, 0, 1, 0, 0, 2, 1, 2, 1}};
   std::vector<char> phase_;     // 0 wall, 1 water, 2 soil
   std::vector<char> water_mask_, soil_mask_, wall_mask_;
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)

@@ -1,6 +1,7 @@
 #include "sph/schemes/solid_explicit.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -187,7 +188,7 @@ StepBound SolidExplicitOf<D>::stable_step(const Particles& s) const {
   in.acceleration = std::max(body_.largest(), max_acc_);
   in.explicit_viscosity = false;     // no physical viscosity in the solid modes
   StepBound b = time_step_bound(in);
-  if (b.limit.rfind("CFL", 0) == 0) b.limit = "elastic wave CFL 0.4 h/(c + |v|)";
+  if (std::strncmp(b.limit, "CFL", 3) == 0) b.limit = "elastic wave CFL 0.4 h/(c + |v|)";
   return b;
 }
 
@@ -195,10 +196,9 @@ template <int D>
 void SolidExplicitOf<D>::update_density(Particles& s, double dt) {
   switch (p_.continuity) {
     case 2: {
-      std::vector<double> out;
-      physics::density_summation_normalised(pairs_, s.m, rho_eff_, out);
+      physics::density_summation_normalised(pairs_, s.m, rho_eff_, rho_sum_);
       for (int i = 0; i < s.size(); ++i)
-        if (!s.is_boundary(i)) s.rho[i] = out[i];
+        if (!s.is_boundary(i)) s.rho[i] = rho_sum_[i];
       break;
     }
     case 3:
@@ -208,10 +208,9 @@ void SolidExplicitOf<D>::update_density(Particles& s, double dt) {
           s.rho[i] = std::clamp(s.rho[i] + dt * drho_[i], 1e-3 * p_.density, 1e3 * p_.density);
       break;
     default: {
-      std::vector<double> out;
-      physics::density_summation(pairs_, s.m, out);
+      physics::density_summation(pairs_, s.m, rho_sum_);
       for (int i = 0; i < s.size(); ++i)
-        if (!s.is_boundary(i)) s.rho[i] = out[i];
+        if (!s.is_boundary(i)) s.rho[i] = rho_sum_[i];
       break;
     }
   }

@@ -75,7 +75,7 @@ class SolidExplicitOf : public SchemeOf<D> {
   std::vector<char> extrapolated_;                    // walls whose stress is extrapolated
   bool extrapolate_ = false;                          // some are
   std::vector<V> v_prescribed_, v_seen_, acc_, xn_;
-  std::vector<double> rho_eff_, drho_, c_;
+  std::vector<double> rho_eff_, drho_, c_, rho_sum_;
   std::vector<physics::VelocityGradientOf<D>> L_;
   std::vector<physics::ArtificialStressTerm<D>> R_;
   std::vector<V> gauge_force_;

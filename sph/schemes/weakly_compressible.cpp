@@ -1,6 +1,7 @@
 #include "sph/schemes/weakly_compressible.h"
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -89,7 +90,7 @@ StepBound WeaklyCompressibleOf<D>::stable_step(const Particles& s) const {
   in.acceleration = std::max(body_.largest(), max_acc_);
   in.kinematic_viscosity = p_.viscosity / p_.density;
   StepBound b = time_step_bound(in);
-  if (b.limit.rfind("CFL", 0) == 0) b.limit = "sound speed CFL 0.4 h/(c0 + |v|)";
+  if (std::strncmp(b.limit, "CFL", 3) == 0) b.limit = "sound speed CFL 0.4 h/(c0 + |v|)";
   return b;
 }
 template <int D>

@@ -5,6 +5,10 @@
 
 #include <random>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 using sph::Vec2;
 using sph::Vec3;
 using sph::neighbors::NeighborRows;
@@ -117,4 +121,32 @@ TEST(CellSearch, ThreeDimensionsEqualsBruteForce) {
   sph::neighbors::cell_search(z, 0.1000001, rows);
   const int inner = (3 * 6 + 3) * 6 + 3;  // (0, 0, 0)
   EXPECT_EQ(rows.count(inner), 6);
+}
+
+TEST(CellSearch, SerialAndParallelPathsEqualBruteForce) {
+  // Below the parallel threshold (or on one thread) rows are made from each pair found once
+  // and transposed; past it, on two threads, each row is searched and sorted: both give the
+  // brute-force rows, with kept work arrays reused between calls.
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> x(5000);
+  for (Vec2& p : x) p = {u(rng), 0.4 * u(rng)};
+  NeighborRows truth;
+  sph::neighbors::brute_force_search(x, 0.02, truth);
+  sph::neighbors::CellSearchWork<Vec2> work;
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    NeighborRows rows;
+    sph::neighbors::cell_search(x, 0.02, rows, work);
+    EXPECT_EQ(rows.offset, truth.offset) << threads << " threads";
+    EXPECT_EQ(rows.index, truth.index) << threads << " threads";
+  }
+  omp_set_num_threads(saved);
+#else
+  NeighborRows rows;
+  sph::neighbors::cell_search(x, 0.02, rows, work);
+  EXPECT_EQ(rows.index, truth.index);
+#endif
 }

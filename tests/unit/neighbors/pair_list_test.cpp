@@ -5,6 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <stdexcept>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <random>
 
 using sph::Vec2;
@@ -110,4 +116,102 @@ TEST(PairList, ThreeDimensionalLatticeSumsToTheNumberDensity) {
       for (int b = 0; b < 3; ++b) EXPECT_NEAR(m[a][b], a == b ? 1.0 : 0.0, 0.02) << name;
     EXPECT_EQ(pairs.offset[c + 1] - pairs.offset[c] > 26, true) << name;
   }
+}
+
+namespace {
+// Random points over a 0.3 x 0.2 box.
+std::vector<Vec2> scatter(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> x(n);
+  for (Vec2& p : x) p = {0.3 * u(rng), 0.2 * u(rng)};
+  return x;
+}
+
+void expect_same_lists(const nb::PairList& a, const nb::PairList& b) {
+  ASSERT_EQ(a.offset, b.offset);
+  ASSERT_EQ(a.j, b.j);
+  for (std::size_t k = 0; k < a.j.size(); ++k) {
+    ASSERT_EQ(a.r[k], b.r[k]);
+    ASSERT_EQ(a.W[k], b.W[k]);
+    ASSERT_EQ(a.rij[k].x, b.rij[k].x);
+    ASSERT_EQ(a.rij[k].y, b.rij[k].y);
+    ASSERT_EQ(a.gradW[k].x, b.gradW[k].x);
+    ASSERT_EQ(a.gradW[k].y, b.gradW[k].y);
+  }
+}
+}  // namespace
+
+TEST(PairList, SplitListsAreTheFullListFilteredByTheGroups) {
+  // Groups as the soil-water scheme's phases (0 wall, 1 water, 2 soil): list 0 water with
+  // itself and the walls, 1 soil with itself and the walls, 2 water-soil; no wall-wall list.
+  const std::vector<Vec2> x = scatter(700, 5);
+  std::vector<char> group(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) group[i] = static_cast<char>((i * 7) % 3);
+  kn::Kernel2 kernel;
+  ASSERT_TRUE(kn::make_kernel("bspline", 0.012, kernel));
+  nb::NeighborRows cand;
+  nb::cell_search(x, 1.3 * kn::support_of(kernel), cand);
+  nb::PairList all;
+  nb::build_pairs(x, cand, kernel, all);
+  const nb::PairSplit split{&group, 3, {-1, 0, 1, 0, 0, 2, 1, 2, 1}};
+  nb::PairList lists[3];
+  nb::PairList* out[3] = {&lists[0], &lists[1], &lists[2]};
+  nb::build_pairs(x, cand, kernel, split, out, 3);
+  for (int c = 0; c < 3; ++c) {
+    nb::PairList want;
+    want.offset.assign(x.size() + 1, 0);
+    for (int i = 0; i < all.size(); ++i) {
+      for (int k = all.offset[i]; k < all.offset[i + 1]; ++k) {
+        if (split.table[group[i] * 3 + group[all.j[k]]] != c) continue;
+        want.j.push_back(all.j[k]);
+        want.rij.push_back(all.rij[k]);
+        want.r.push_back(all.r[k]);
+        want.W.push_back(all.W[k]);
+        want.gradW.push_back(all.gradW[k]);
+      }
+      want.offset[i + 1] = static_cast<int>(want.j.size());
+    }
+    expect_same_lists(lists[c], want);
+    EXPECT_EQ(lists[c].W0, all.W0);
+  }
+  EXPECT_GT(lists[2].pairs(), 0);
+}
+
+TEST(PairList, SplitRefusesAnAsymmetricTable) {
+  const std::vector<Vec2> x = scatter(50, 2);
+  std::vector<char> group(x.size(), 0);
+  group[3] = 1;
+  kn::Kernel2 kernel;
+  ASSERT_TRUE(kn::make_kernel("bspline", 0.012, kernel));
+  nb::NeighborRows cand;
+  nb::cell_search(x, kn::support_of(kernel), cand);
+  nb::PairList a, b;
+  nb::PairList* out[2] = {&a, &b};
+  EXPECT_THROW(nb::build_pairs(x, cand, kernel, nb::PairSplit{&group, 2, {0, 1, 0, 1}}, out, 2),
+               std::invalid_argument);
+  EXPECT_THROW(nb::build_pairs(x, cand, kernel, nb::PairSplit{&group, 2, {0, 2, 2, 1}}, out, 2),
+               std::invalid_argument);
+}
+
+TEST(PairList, SerialAndParallelBuildsAreTheSameBitForBit) {
+  // The serial build evaluates each pair once and mirrors it; the parallel one (past the
+  // parallel threshold, on two threads) evaluates both rows: the lists must not differ.
+  const std::vector<Vec2> x = scatter(4000, 9);
+  kn::Kernel2 kernel;
+  ASSERT_TRUE(kn::make_kernel("bspline", 0.006, kernel));
+  nb::NeighborRows cand;
+  nb::cell_search(x, 1.2 * kn::support_of(kernel), cand);
+  nb::PairList serial, parallel;
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  nb::build_pairs(x, cand, kernel, serial);
+  omp_set_num_threads(2);
+  nb::build_pairs(x, cand, kernel, parallel);
+  omp_set_num_threads(saved);
+  expect_same_lists(serial, parallel);
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
 }

@@ -36,6 +36,13 @@ int iccg_iterations(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd&
   return static_cast<int>(cg.iterations());
 }
 
+// The solver on Eigen's types: the matrix's view and the vectors' storage.
+sph::physics::AmgStats amg_solve(sph::physics::AmgSolver& amg, const Eigen::SparseMatrix<double>& K,
+                                 const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
+                                 int max_iterations) {
+  return amg.solve(sph::physics::rows_of(K), b.data(), x.data(), tolerance, max_iterations);
+}
+
 }  // namespace
 
 TEST(AmgSolver, MatchesIccgWithIterationsIndependentOfSize) {
@@ -44,7 +51,7 @@ TEST(AmgSolver, MatchesIccgWithIterationsIndependentOfSize) {
   for (int n : {40, 160}) {
     const auto K = laplacian(n);
     Eigen::VectorXd b = Eigen::VectorXd::Ones(n * n), x = Eigen::VectorXd::Zero(n * n), ref;
-    const auto st = amg.solve(K, b, x, 1e-8, 500);
+    const auto st = amg_solve(amg, K, b, x, 1e-8, 500);
     ASSERT_TRUE(st.converged) << n;
     EXPECT_LE(st.residual, 1e-8);
     EXPECT_LE((K * x - b).norm() / b.norm(), 1e-8 * 1.01);
@@ -63,8 +70,8 @@ TEST(AmgSolver, WarmStartAtTheSolutionTakesNoIteration) {
   sph::physics::AmgSolver amg;
   const auto K = laplacian(30);
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(900, -1.0, 1.0), x = Eigen::VectorXd::Zero(900);
-  ASSERT_TRUE(amg.solve(K, b, x, 1e-10, 200).converged);
-  const auto again = amg.solve(K, b, x, 1e-6, 200);
+  ASSERT_TRUE(amg_solve(amg, K, b, x, 1e-10, 200).converged);
+  const auto again = amg_solve(amg, K, b, x, 1e-6, 200);
   EXPECT_TRUE(again.converged);
   EXPECT_LE(again.iterations, 1);
 }
@@ -73,7 +80,7 @@ TEST(AmgSolver, EmptySystemIsSolved) {
   sph::physics::AmgSolver amg;
   Eigen::SparseMatrix<double> K(0, 0);
   Eigen::VectorXd b(0), x(0);
-  EXPECT_TRUE(amg.solve(K, b, x, 1e-6, 10).converged);
+  EXPECT_TRUE(amg_solve(amg, K, b, x, 1e-6, 10).converged);
 }
 
 // The implicit viscous step's kind of system: I + dt K with viscosities jumping by ten decades
@@ -104,12 +111,14 @@ TEST(AmgSolver, StiffJumpingCoefficientsAndSeveralRightHandSides) {
                           d.cwiseProduct(Eigen::VectorXd::LinSpaced(N, -1.0, 2.0))};
   Eigen::VectorXd x[2] = {Eigen::VectorXd::Zero(N), Eigen::VectorXd::Zero(N)};
   sph::physics::AmgSolver amg;
-  const auto st = amg.solve(As, b, x, 2, 1e-8, 500);
+  const double* bp[2] = {b[0].data(), b[1].data()};
+  double* xp[2] = {x[0].data(), x[1].data()};
+  const auto st = amg.solve(sph::physics::rows_of(As), bp, xp, 2, 1e-8, 500);
   ASSERT_TRUE(st.converged) << st.iterations << " iterations, residual " << st.residual;
   EXPECT_LT(st.iterations, 60);
   for (int q = 0; q < 2; ++q) {
     Eigen::VectorXd single = Eigen::VectorXd::Zero(N);
-    ASSERT_TRUE(amg.solve(As, b[q], single, 1e-8, 500).converged);
+    ASSERT_TRUE(amg_solve(amg, As, b[q], single, 1e-8, 500).converged);
     EXPECT_LE((As * x[q] - b[q]).norm() / b[q].norm(), 1.01e-8) << q;
     EXPECT_LE((x[q] - single).norm() / single.norm(), 1e-6) << q;
   }

@@ -47,7 +47,7 @@ TEST(SoilWaterCoupled, StableStepFollowsTheDecayedModulus) {
   const double c_full = std::sqrt(E * (1 - nu) / ((1 + nu) * (1 - 2 * nu)) / rho);
   const sph::schemes::StepBound at_rest = scheme->stable_step(b.s);
   EXPECT_NEAR(at_rest.dt, cfl(b, c_full), 1e-9 * at_rest.dt) << at_rest.limit;
-  EXPECT_NE(at_rest.limit.find("soil elastic wave"), std::string::npos) << at_rest.limit;
+  EXPECT_NE(std::string(at_rest.limit).find("soil elastic wave"), std::string::npos) << at_rest.limit;
 
   // Every soil particle strained to gamma = 3e-5: the modulus is E / 31, the speed c / sqrt(31).
   int last_soil = -1;
@@ -56,7 +56,7 @@ TEST(SoilWaterCoupled, StableStepFollowsTheDecayedModulus) {
   ASSERT_GE(last_soil, 0);
   const sph::schemes::StepBound strained = scheme->stable_step(b.s);
   EXPECT_NEAR(strained.dt, cfl(b, c_full / std::sqrt(31.0)), 1e-9 * strained.dt) << strained.limit;
-  EXPECT_NE(strained.limit.find("decayed modulus"), std::string::npos) << strained.limit;
+  EXPECT_NE(std::string(strained.limit).find("decayed modulus"), std::string::npos) << strained.limit;
 
   // One particle still at its initial modulus bounds the step as before.
   b.s.stress.plastic_strain[last_soil] = 0.0;
@@ -66,7 +66,7 @@ TEST(SoilWaterCoupled, StableStepFollowsTheDecayedModulus) {
   for (int i = 0; i < b.s.size(); ++i)
     if (!b.s.is_boundary(i) && b.s.pmat[i] == 2) b.s.stress.plastic_strain[i] = 0.1;
   const sph::schemes::StepBound soft = scheme->stable_step(b.s);
-  EXPECT_NE(soft.limit.find("water sound speed"), std::string::npos) << soft.limit;
+  EXPECT_NE(std::string(soft.limit).find("water sound speed"), std::string::npos) << soft.limit;
   EXPECT_GT(soft.dt, 4 * at_rest.dt);
 }
 
