@@ -287,27 +287,36 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   if (par.mode != sph::Mode::SoilWater)
     throw sph::InputError({dir + "/2.dat", 0, "NNB"}, "submerged compares a soil-water run (NNB 3)");
-  if (par.dimension != 2) throw sph::InputError({dir + "/2.dat", 0, "NDIM"}, "a 2D run is compared");
-  const double dx = par.spacing, g = std::hypot(par.gx, par.gy), n = par.porosity;
+  // 2D: y up, the vertical stress syy; 3D: z up, szz, and the side walls across x and y.
+  const bool three = par.dimension == 3;
+  const double dx = par.spacing, g = std::sqrt(par.gx * par.gx + par.gy * par.gy + par.gz * par.gz),
+               n = par.porosity;
   const sph::io::ColumnTable move(dir + "/MOVE.MGF");
   const int cpm = move.require("pmat"), cx = move.require("x"), cy = move.require("y"),
-            cvx = move.require("vx"), cvy = move.require("vy"), cp = move.require("p"),
-            csyy = move.require("syy");
+            cvx = move.require("vx"), cvy = move.require("vy"), cp = move.require("p");
+  const int cz = three ? move.require("z") : -1, cvz = three ? move.require("vz") : -1;
+  const int cup = three ? cz : cy;
+  const int csv = move.require(three ? "szz" : "syy");
   const auto& first = move.blocks().front();
   const auto& last = move.blocks().back();
   // Surfaces from the first frame; the side walls from the soil's extent.
-  double hw = -1e300, hs = -1e300, bed = 1e300, x0 = 1e300, x1 = -1e300;
+  double hw = -1e300, hs = -1e300, bed = 1e300, x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   std::map<int, std::pair<double, double>> layer;   // soil material: its height range
   for (const auto& r : first.rows) {
-    if (r[cpm] == 1) hw = std::max(hw, r[cy] + 0.5 * dx);
+    const double up = r[cup];
+    if (r[cpm] == 1) hw = std::max(hw, up + 0.5 * dx);
     if (r[cpm] >= 2) {
-      auto ins = layer.try_emplace(static_cast<int>(r[cpm]), r[cy] - 0.5 * dx, r[cy] + 0.5 * dx);
-      ins.first->second.first = std::min(ins.first->second.first, r[cy] - 0.5 * dx);
-      ins.first->second.second = std::max(ins.first->second.second, r[cy] + 0.5 * dx);
-      hs = std::max(hs, r[cy] + 0.5 * dx);
-      bed = std::min(bed, r[cy] - 0.5 * dx);
+      auto ins = layer.try_emplace(static_cast<int>(r[cpm]), up - 0.5 * dx, up + 0.5 * dx);
+      ins.first->second.first = std::min(ins.first->second.first, up - 0.5 * dx);
+      ins.first->second.second = std::max(ins.first->second.second, up + 0.5 * dx);
+      hs = std::max(hs, up + 0.5 * dx);
+      bed = std::min(bed, up - 0.5 * dx);
       x0 = std::min(x0, r[cx]);
       x1 = std::max(x1, r[cx]);
+      if (three) {
+        y0 = std::min(y0, r[cy]);
+        y1 = std::max(y1, r[cy]);
+      }
     }
   }
   if (!(hs > bed) || !(hw > bed))
@@ -328,14 +337,18 @@ int submerged(const std::string& dir, sph::cli::Parser& cli) {
   const double edge = 2.4 * par.smoothing_length;
   double es2 = 0, ep2 = 0, vmax_s = 0, vmax_w = 0;
   int ns = 0, nw = 0;
+  // Across y in 3D: a scene as thin as a few kernels (the side walls' rows) keeps its
+  // middle particles.
+  const double edge_y = three ? std::min(edge, 0.5 * (y1 - y0) - 0.5 * dx) : 0.0;
   for (const auto& r : last.rows) {
-    const double y = r[cy], x = r[cx];
-    const double v = std::hypot(r[cvx], r[cvy]);
+    const double y = r[cup], x = r[cx];
+    const double v = std::sqrt(r[cvx] * r[cvx] + r[cvy] * r[cvy] + (three ? r[cvz] * r[cvz] : 0.0));
     if (r[cpm] >= 2) {
       vmax_s = std::max(vmax_s, v);
       if (x < x0 + edge || x > x1 - edge || y > hs - edge) continue;
+      if (three && (r[cy] < y0 + edge_y || r[cy] > y1 - edge_y)) continue;
       const double exact = -weight_above(y);
-      es2 += (r[csyy] - exact) * (r[csyy] - exact);
+      es2 += (r[csv] - exact) * (r[csv] - exact);
       ++ns;
     } else if (r[cpm] == 1) {
       vmax_w = std::max(vmax_w, v);
