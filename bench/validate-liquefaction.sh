@@ -14,9 +14,9 @@ check_case "$V" liquefied-block - "$B/validate_soil" rest "$OUT/liquefied-block"
 for s in soil-water-rest soil-water-drag consolidation-terzaghi darcy-seepage liquefied-block-coupled embankment-sweden; do ensure_run "$B" "$OUT" $s; done
 echo "== soil-water-rest: effective stress against the buoyant weight, water pressure against hydrostatic"
 check_case "$V" soil-water-rest 0.02 "$B/validate_liquefaction" submerged "$OUT/soil-water-rest"
-echo "== soil-water-rest-3d: the same layer in 3D at 2 cm (reported: the corners are open, data/soil-water-rest-3d/README.md)"
+echo "== soil-water-rest-3d: the same layer in 3D at 2 cm"
 ensure_run "$B" "$OUT" soil-water-rest-3d
-check_case "$V" soil-water-rest-3d - "$B/validate_liquefaction" submerged "$OUT/soil-water-rest-3d"
+check_case "$V" soil-water-rest-3d 0.02 "$B/validate_liquefaction" submerged "$OUT/soil-water-rest-3d"
 echo "== soil-water-drag: relative velocity against exp(-lambda t) (eqs. 6.6-6.7)"
 check_case "$V" soil-water-drag 0.02 "$B/validate_liquefaction" drag "$OUT/soil-water-drag"
 echo "== consolidation-terzaghi: settlement and isochrones against Terzaghi's series (0.05 <= T_v <= 1)"

@@ -186,14 +186,20 @@ void soil_water_state(ParticleSetOf<D>& s, const Parameters& p, double n0, const
         rep.max_pressure = std::max(rep.max_pressure, std::abs(sv));
       }
     } else if (is_water(i)) {
-      double support = 0.0, weighted = 0.0;   // the soil's kernel sums around the water particle
-      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k)
-        if (is_soil(pairs.j[k])) {
+      // The soil's and the walls' kernel sums around the water particle.
+      double support = 0.0, weighted = 0.0, walls = 0.0;
+      for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
+        const int j = pairs.j[k];
+        if (is_soil(j)) {
           support += pairs.W[k] / n0;
-          weighted += por_of(pairs.j[k]) * pairs.W[k] / n0;
+          weighted += por_of(j) * pairs.W[k] / n0;
+        } else if (s.is_boundary(j)) {
+          walls += pairs.W[k] / n0;
         }
+      }
       // As the scheme reads it (physics/mixture_porosity.h), the soil at its porosity n.
-      const double nloc = physics::mixture_porosity(support, layered ? weighted : por * support);
+      const double nloc =
+          physics::mixture_porosity(support, layered ? weighted : por * support, walls);
       s.m[i] = p.density * nloc / n0;
       s.p[i] = p.density * gmag * dw[i] + excess[i];
       s.rho[i] = nloc * physics::tait_density(eos, s.p[i]);

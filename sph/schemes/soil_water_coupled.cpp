@@ -132,7 +132,7 @@ void SoilWaterCoupledOf<D>::phase_views(const Particles& s) {
   rho_s_.resize(n);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWater) {
-      double support = 0.0, weighted = 0.0;
+      double support = 0.0, weighted = 0.0, walls = 0.0;
       for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) {
         const int j = cross_.j[k];
         const double Vj = s.m[j] / std::max(s.rho[j], 1e-3 * rho_soil_wall_);
@@ -140,7 +140,12 @@ void SoilWaterCoupledOf<D>::phase_views(const Particles& s) {
         support += Vj * cross_.W[k];
         weighted += Vj * nj * cross_.W[k];
       }
-      nloc_[i] = std::max(physics::mixture_porosity(support, weighted), 0.5 * n_min_);
+      // The walls' share of the support (their lattice volume m / rho0).
+      for (int k = water_.offset[i]; k < water_.offset[i + 1]; ++k) {
+        const int j = water_.j[k];
+        if (phase_[j] == kWall) walls += s.m[j] / p_.density * water_.W[k];
+      }
+      nloc_[i] = std::max(physics::mixture_porosity(support, weighted, walls), 0.5 * n_min_);
       rho_w_[i] = s.rho[i] / nloc_[i];
     } else if (phase_[i] == kWall) {
       rho_w_[i] = std::max(s.rho[i], 1e-3 * p_.density);
