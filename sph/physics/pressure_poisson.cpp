@@ -45,16 +45,8 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
   // is symmetric (A_ij is computed from the same pair values on either side); pair rows are
   // sorted by index and the unknown numbering is monotone, so each row comes out sorted, with
   // the diagonal placed between the neighbours before and after i.
-  outer_.resize(nu + 1);
+  unknown_row_starts(pl, row_, nu, outer_);
   int* outer = outer_.data();
-  outer[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const int ri = row_[i];
-    if (ri < 0) continue;
-    int c = 1;
-    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) c += row_[pl.j[k]] >= 0;
-    outer[ri + 1] = outer[ri] + c;
-  }
   inner_.resize(outer[nu]);
   value_.resize(outer[nu]);
   b_.resize(nu);

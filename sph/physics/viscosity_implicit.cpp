@@ -62,16 +62,8 @@ ImplicitViscosityStats ImplicitViscousSolver<D>::step(const ViscosityInputOf<D>&
   // holds particle i's row; pair rows are sorted by index and the unknown numbering is
   // monotone, so each column comes out sorted with the diagonal placed among its neighbours
   // (the arrays setFromTriplets would give).
-  outer_.resize(nu + 1);
+  unknown_row_starts(pl, row, nu, outer_);
   int* outer = outer_.data();
-  outer[0] = 0;
-  for (int i = 0; i < n; ++i) {
-    const int ri = row[i];
-    if (ri < 0) continue;
-    int c = 1;
-    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) c += row[pl.j[k]] >= 0;
-    outer[ri + 1] = outer[ri] + c;
-  }
   inner_.resize(outer[nu]);
   value_.resize(outer[nu]);
   int* inner = inner_.data();

@@ -4,6 +4,8 @@
 // (Kershaw 1978), and a zero right-hand side.
 #include "sph/physics/conjugate_gradient_ic0.h"
 
+#include "tests/unit/support/five_point_laplacian.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -29,20 +31,7 @@ Eigen::SparseMatrix<double> from_triplets(int n, const std::vector<Eigen::Triple
   return K;
 }
 
-// The five-point Laplacian on an m x m grid with Dirichlet edges.
-Eigen::SparseMatrix<double> laplacian(int m) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int y = 0; y < m; ++y)
-    for (int x = 0; x < m; ++x) {
-      const int i = y * m + x;
-      t.emplace_back(i, i, 4.0);
-      if (x > 0) t.emplace_back(i, i - 1, -1.0);
-      if (x < m - 1) t.emplace_back(i, i + 1, -1.0);
-      if (y > 0) t.emplace_back(i, i - m, -1.0);
-      if (y < m - 1) t.emplace_back(i, i + m, -1.0);
-    }
-  return from_triplets(m * m, t);
-}
+Eigen::SparseMatrix<double> laplacian(int m) { return sph::testing::five_point_laplacian(m); }
 
 Eigen::VectorXd ramp(int n) {
   Eigen::VectorXd b(n);

@@ -3,6 +3,8 @@
 // (the incomplete-Cholesky CG's roughly double with each halving of the spacing).
 #include "sph/physics/pressure_solver_amg.h"
 
+#include "tests/unit/support/five_point_laplacian.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/IterativeLinearSolvers>
@@ -10,21 +12,7 @@
 
 namespace {
 
-Eigen::SparseMatrix<double> laplacian(int n) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int y = 0; y < n; ++y)
-    for (int x = 0; x < n; ++x) {
-      const int i = y * n + x;
-      t.emplace_back(i, i, 4.0);
-      if (x > 0) t.emplace_back(i, i - 1, -1.0);
-      if (x < n - 1) t.emplace_back(i, i + 1, -1.0);
-      if (y > 0) t.emplace_back(i, i - n, -1.0);
-      if (y < n - 1) t.emplace_back(i, i + n, -1.0);
-    }
-  Eigen::SparseMatrix<double> K(n * n, n * n);
-  K.setFromTriplets(t.begin(), t.end());
-  return K;
-}
+Eigen::SparseMatrix<double> laplacian(int n) { return sph::testing::five_point_laplacian(n); }
 
 int iccg_iterations(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
