@@ -11,6 +11,7 @@
 #endif
 
 #include "sph/neighbors/parallel_threshold.h"
+#include "sph/neighbors/row_blocks.h"
 
 namespace sph::neighbors {
 
@@ -31,49 +32,103 @@ inline void sort_row(int* first, int* last) {
   }
 }
 
-// Fills rows from a visitor visit(i, above, emit) that emits the neighbours j of i (with
-// j > i only when `above`), each row sorted by index.
+// Fills rows from a visitor visit(i, s0, s1, emit) that emits the neighbours j of i other
+// than those in [s0, s1), each row sorted by index.
 // Serially each pair is found once, from its lower index: a first pass counts it into both
 // rows; a second writes i into row j, so that every row's partners below it arrive in
 // increasing order; the partners above then come from transposing those parts, again in
 // increasing order. No row needs a sort, and `index` keeps its capacity between builds.
-// In parallel: two passes over the full rows (count, then fill and sort), so that each thread
-// writes only its own rows.
+// The pairs of the first pass are kept for the second.
+// In parallel each thread owns a block [a, b) of rows and writes only those: the pairs inside
+// the block as serially (each found once, from its lower row, then transposed); a row's
+// partners below and above the block, found from the row itself, lead and end it, each run
+// sorted in place (few: the rows are near each other in index order). `low` and `high` hold
+// those counts.
 template <class Visit>
-void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor) {
+void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor,
+               std::vector<int>& low, std::vector<int>& high) {
   if (run_serial(n)) {
+    // The pairs found (partners above each row, in the order found) are kept in `high`,
+    // each row's end in `low`, so that the second pass reads them instead of searching again.
+    out.offset.assign(n + 1, 0);
     int* count = out.offset.data() + 1;
-    for (int i = 0; i < n; ++i)
-      visit(i, true, [&](int j) {
+    high.clear();
+    low.resize(n);
+    for (int i = 0; i < n; ++i) {
+      visit(i, 0, i + 1, [&](int j) {
         ++count[i];
         ++count[j];
+        high.push_back(j);
       });
+      low[i] = static_cast<int>(high.size());
+    }
     for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
     out.index.resize(out.offset[n]);
     int* index = out.index.data();
     cursor.assign(out.offset.begin(), out.offset.end() - 1);
     int* next = cursor.data();
-    for (int i = 0; i < n; ++i) visit(i, true, [&](int j) { index[next[j]++] = i; });
+    for (int i = 0, k = 0; i < n; ++i)
+      for (; k < low[i]; ++k) index[next[high[k]]++] = i;
     for (int j = 0; j < n; ++j) {
       const int below_end = next[j];
       for (int k = out.offset[j]; k < below_end; ++k) index[next[index[k]]++] = j;
     }
     return;
   }
-  std::vector<int> counts(n, 0);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int c = 0;
-    visit(i, false, [&](int) { ++c; });
-    counts[i] = c;
-  }
-  for (int i = 0; i < n; ++i) out.offset[i + 1] = out.offset[i] + counts[i];
-  out.index.resize(out.offset[n]);
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int k = out.offset[i];
-    visit(i, false, [&](int j) { out.index[k++] = j; });
-    sort_row(out.index.data() + out.offset[i], out.index.data() + out.offset[i + 1]);
+  cursor.resize(n);
+  low.resize(n);
+  high.resize(n);
+  // Blocks of equal work from the rows of the last search (the caller's `out`, when it holds
+  // one of this size): the rows of a wall layer or a sparse edge are shorter.
+  if (out.offset.size() != static_cast<std::size_t>(n) + 1) out.offset.assign(n + 1, 0);
+  const std::vector<int>& previous = out.offset;
+#pragma omp parallel
+  {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+    const int threads = 1, t = 0;
+#endif
+    const int a = block_start(previous, n, t, threads);
+    const int b = block_start(previous, n, t + 1, threads);
+#pragma omp barrier
+    for (int i = a; i < b; ++i) {
+      int c = 0, below = 0, above = 0;
+      visit(i, 0, 0, [&](int j) {
+        ++c;
+        below += j < a;
+        above += j >= b;
+      });
+      out.offset[i + 1] = c;
+      low[i] = below;
+      high[i] = above;
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      out.offset[0] = 0;
+      for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+      out.index.resize(out.offset[n]);
+    }
+    int* index = out.index.data();
+    int* next = cursor.data();
+    for (int i = a; i < b; ++i) next[i] = out.offset[i] + low[i];
+    for (int i = a; i < b; ++i) {
+      int* lead = index + out.offset[i];
+      int* tail = index + out.offset[i + 1] - high[i];
+      int* const tail0 = tail;
+      visit(i, a, i + 1, [&](int j) {
+        if (j < a) *lead++ = j;
+        else if (j >= b) *tail++ = j;
+        else index[next[j]++] = i;
+      });
+      sort_row(index + out.offset[i], lead);
+      sort_row(tail0, tail);
+    }
+    for (int j = a; j < b; ++j) {
+      const int below_end = next[j];
+      for (int k = out.offset[j] + low[j]; k < below_end; ++k) index[next[index[k]]++] = j;
+    }
   }
 }
 
@@ -84,8 +139,8 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
                  CellSearchWork<V>& work) {
   constexpr int D = V::kDim;
   const int n = static_cast<int>(x.size());
-  out.offset.assign(n + 1, 0);
   if (n == 0) {
+    out.offset.assign(1, 0);
     out.index.clear();
     return;
   }
@@ -154,17 +209,16 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
           }
       }
     };
-    auto visit = [&](int i, bool above, auto&& emit) {
+    auto visit = [&](int i, int s0, int s1, auto&& emit) {
       const V xi = x[i];
-      const int lowest = above ? i : -1;   // j > lowest, and j != i
       rows_of(i, [&](int c0, int c1) {
         for (int k = start[c0]; k < start[c1 + 1]; ++k) {
           const int j = order[k];
-          if (j > lowest && j != i && norm2(xi - xs[k]) < r2) emit(j);
+          if ((j < s0 || j >= s1) && j != i && norm2(xi - xs[k]) < r2) emit(j);
         }
       });
     };
-    fill_rows(n, visit, out, work.cursor);
+    fill_rows(n, visit, out, work.cursor, work.low, work.high);
     return;
   }
 
@@ -195,7 +249,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
   });
   std::vector<std::int64_t> sorted_key(n);
   for (int k = 0; k < n; ++k) sorted_key[k] = key[order[k]];
-  auto scan = [&](int i, int lowest, const std::int64_t* c, auto&& emit) {
+  auto scan = [&](int i, int s0, int s1, const std::int64_t* c, auto&& emit) {
     // The x-range of cells c - 1 .. c + 1 along x at the other coordinates of c.
     std::int64_t a[D], b[D];
     for (int d = 0; d < D; ++d) a[d] = b[d] = c[d];
@@ -205,30 +259,29 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     auto first = std::lower_bound(sorted_key.begin(), sorted_key.end(), lo_key);
     for (auto it = first; it != sorted_key.end() && *it <= hi_key; ++it) {
       const int j = order[it - sorted_key.begin()];
-      if (j == i || j <= lowest) continue;
+      if (j == i || (j >= s0 && j < s1)) continue;
       if (norm2(x[i] - x[j]) < r2) emit(j);
     }
   };
-  auto visit = [&](int i, bool above, auto&& emit) {
-    const int lowest = above ? i : -1;
+  auto visit = [&](int i, int s0, int s1, auto&& emit) {
     const std::int64_t* ci = &cc[std::size_t(i) * D];
     std::int64_t c[D];
     for (int d = 0; d < D; ++d) c[d] = ci[d];
     if constexpr (D == 2) {
       for (std::int64_t dy = -1; dy <= 1; ++dy) {
         c[1] = ci[1] + dy;
-        scan(i, lowest, c, emit);
+        scan(i, s0, s1, c, emit);
       }
     } else {
       for (std::int64_t dz = -1; dz <= 1; ++dz)
         for (std::int64_t dy = -1; dy <= 1; ++dy) {
           c[1] = ci[1] + dy;
           c[2] = ci[2] + dz;
-          scan(i, lowest, c, emit);
+          scan(i, s0, s1, c, emit);
         }
     }
   };
-  fill_rows(n, visit, out, work.cursor);
+  fill_rows(n, visit, out, work.cursor, work.low, work.high);
 }
 
 template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out,

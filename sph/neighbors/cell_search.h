@@ -22,6 +22,7 @@ struct NeighborRows {
 template <class V>
 struct CellSearchWork {
   std::vector<int> cell, start, order, cursor;
+  std::vector<int> low, high;   // per row: partners below / above its thread's block (serially: the pairs found)
   std::vector<V> xs;
   // periodic_cell_search: the particles with their images, whose owner each is, their rows.
   std::vector<V> xa;

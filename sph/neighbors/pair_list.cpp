@@ -9,6 +9,7 @@
 #endif
 
 #include "sph/neighbors/parallel_threshold.h"
+#include "sph/neighbors/row_blocks.h"
 
 namespace sph::neighbors {
 
@@ -94,44 +95,80 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
   }
 }
 
-// Two parallel passes: count the pairs of each row, then fill the rows in place.
+// In parallel, each thread owns a contiguous block [a, b) of rows (of equal numbers of
+// candidates) and writes only those. A
+// pair inside the block is evaluated once, from its lower row, and mirrored as in the serial
+// build; a pair that crosses blocks is evaluated by both threads, each for its own row (the
+// same values, exact under the swap). A first pass counts each row's pairs and those below
+// the block, which lead the row; the second writes each row as [below the block][mirrored
+// from the block, increasing][own pairs above, increasing]: sorted, and the serial build's
+// lists bit for bit whatever the number of threads.
 template <class V, class K, class List>
 void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& kernel,
                     double s2, const PeriodicX& per, List&& list, PairListOf<V>* const* outs,
                     int lists) {
   const int n = static_cast<int>(x.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int count[kMaxPairLists] = {};
-    for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
-      const int j = cand.index[k];
-      if (norm2(per.separation(x[i], x[j])) >= s2) continue;
-      const int c = list(i, j);
-      if (c >= 0) ++count[c];
+  for (int c = 0; c < lists; ++c) outs[c]->fill_.resize(n + 1);
+#pragma omp parallel
+  {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+    const int threads = 1, t = 0;
+#endif
+    const int a = block_start(cand.offset, n, t, threads);
+    const int b = block_start(cand.offset, n, t + 1, threads);
+    for (int i = a; i < b; ++i) {
+      int count[kMaxPairLists] = {}, below[kMaxPairLists] = {};
+      const V xi = x[i];
+      for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
+        const int j = cand.index[k];
+        if (norm2(per.separation(xi, x[j])) >= s2) continue;
+        const int c = list(i, j);
+        if (c < 0) continue;
+        ++count[c];
+        if (j < a) ++below[c];
+      }
+      for (int c = 0; c < lists; ++c) {
+        outs[c]->offset[i + 1] = count[c];
+        outs[c]->fill_[i] = below[c];
+      }
     }
-    for (int c = 0; c < lists; ++c) outs[c]->offset[i + 1] = count[c];
-  }
-  for (int c = 0; c < lists; ++c) {
-    PairListOf<V>& out = *outs[c];
-    out.offset[0] = 0;
-    for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
-    size_list(out, static_cast<std::size_t>(out.offset[n]));
-  }
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < n; ++i) {
-    int p[kMaxPairLists];
-    for (int c = 0; c < lists; ++c) p[c] = outs[c]->offset[i];
-    for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
-      const int j = cand.index[k];
-      const V d = per.separation(x[i], x[j]);
-      const double d2 = norm2(d);
-      if (d2 >= s2) continue;
-      const int c = list(i, j);
-      if (c < 0) continue;
-      const double r = std::sqrt(d2);
-      double w, g;
-      kernel.W_gradient(r, w, g);
-      put(*outs[c], p[c]++, j, d, r, w, r > 0.0 ? d * g : V{});
+#pragma omp barrier
+#pragma omp single
+    for (int c = 0; c < lists; ++c) {
+      PairListOf<V>& out = *outs[c];
+      out.offset[0] = 0;
+      for (int i = 0; i < n; ++i) out.offset[i + 1] += out.offset[i];
+      size_list(out, static_cast<std::size_t>(out.offset[n]));
+    }
+    // (the implicit barrier of `single`)
+    int lead[kMaxPairLists];
+    for (int i = a; i < b; ++i)
+      for (int c = 0; c < lists; ++c) outs[c]->fill_[i] += outs[c]->offset[i];
+    for (int i = a; i < b; ++i) {
+      const V xi = x[i];
+      for (int c = 0; c < lists; ++c) lead[c] = outs[c]->offset[i];
+      for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
+        const int j = cand.index[k];
+        if (j >= a && j < i) continue;   // mirrored from row j
+        const V d = per.separation(xi, x[j]);
+        const double d2 = norm2(d);
+        if (d2 >= s2) continue;
+        const int c = list(i, j);
+        if (c < 0) continue;
+        const double r = std::sqrt(d2);
+        double w, g;
+        kernel.W_gradient(r, w, g);
+        const V gw = r > 0.0 ? d * g : V{};
+        PairListOf<V>& out = *outs[c];
+        if (j < a) {
+          put(out, lead[c]++, j, d, r, w, gw);
+        } else {
+          put(out, out.fill_[i]++, j, d, r, w, gw);
+          if (j < b) put(out, out.fill_[j]++, i, -d, r, w, -gw);
+        }
+      }
     }
   }
 }

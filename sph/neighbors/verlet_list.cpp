@@ -13,7 +13,7 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
     const double limit2 = 0.25 * skin_ * skin_;
     double worst = 0.0;
     const int n = static_cast<int>(x.size());
-#pragma omp parallel for reduction(max : worst) schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for reduction(max : worst) schedule(static) if (run_parallel(n))
     for (int i = 0; i < n; ++i) worst = std::max(worst, norm2(period_.separation(x[i], x_at_build_[i])));
     rebuild = worst > limit2;
   }

@@ -41,11 +41,11 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
                            std::vector<StressTerm2>& R, std::vector<Vec2>& acc) {
   const int n = pairs.size();
   R.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i)
     R[i] = artificial_stress_tensor(as.epsilon, st.sxx[i], st.syy[i], st.sxy[i], rho[i]);
   const double inv = as.W_dp > 0.0 ? 1.0 / as.W_dp : 0.0;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     Vec2 a;
@@ -84,11 +84,11 @@ void add_artificial_stress(const ArtificialStress& as, const neighbors::PairList
                            std::vector<Stress3>& R, std::vector<Vec3>& acc) {
   const int n = pairs.size();
   R.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i)
     R[i] = artificial_stress_tensor(as.epsilon, stress_at<3>(st, i), rho[i]);
   const double inv = as.W_dp > 0.0 ? 1.0 / as.W_dp : 0.0;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     Vec3 a;

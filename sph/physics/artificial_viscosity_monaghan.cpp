@@ -10,7 +10,7 @@ void add_monaghan_viscosity(const MonaghanViscosity& av, const neighbors::PairLi
                             const std::vector<V>& v, const std::vector<double>& c,
                             const std::vector<char>& active, std::vector<V>& acc) {
   const int n = pairs.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     V a;

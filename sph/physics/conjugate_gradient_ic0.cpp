@@ -20,7 +20,7 @@ void multiply(const SymmetricRows& A, const double* p, double* y) {
   const int* outer = A.outer;
   const int* inner = A.inner;
   const double* value = A.value;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     double s[C] = {};
     for (int k = outer[i]; k < outer[i + 1]; ++k) {

@@ -9,7 +9,7 @@ void continuity_rate(const neighbors::PairListOf<V>& pairs, const std::vector<do
                      const std::vector<V>& v, std::vector<double>& drho_dt) {
   const int n = pairs.size();
   drho_dt.assign(n, 0.0);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {

@@ -12,7 +12,7 @@ void add_density_diffusion(const DensityDiffusionOf<D>& dd, const ParticleSetOf<
   const double k = 2.0 * dd.delta * dd.h * dd.c0;
   const double hydro = dd.rho0 / (dd.c0 * dd.c0);
   const double eps = 0.01 * dd.h * dd.h;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) continue;
     double sum = 0.0;

@@ -14,7 +14,7 @@ void density_summation(const neighbors::PairListOf<V>& pl, const std::vector<dou
                        std::vector<double>& rho) {
   const int n = pl.size();
   rho.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     double s = m[i] * pl.W0;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) s += m[pl.j[k]] * pl.W[k];
@@ -35,7 +35,7 @@ void density_summation_normalised(const neighbors::PairListOf<V>& pl,
   if (&rho == &rho_old) throw std::invalid_argument("density_summation_normalised: rho aliases rho_old");
   rho.resize(n);
   std::vector<double>& out = rho;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     double s = m[i] * pl.W0;
     double shepard = m[i] / rho_old[i] * pl.W0;

@@ -73,7 +73,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   const int n = cross.size();
   DragSolve out;
   if (n == 0 || cross.pairs() == 0) return out;
-  const bool parallel = n >= kParallelMinParticles;
+  const bool parallel = run_parallel(n);
   const double W0 = soil_pairs.W0;
   auto factor = [&](int p) { return scale ? (*scale)[p] : 1.0; };
   const std::vector<double>& own = w.own;

@@ -24,7 +24,7 @@ int flag_free_surface_divergence(const ParticleSetOf<D>& s,
   const int n = s.size();
   flag.resize(n, 0);
   int count = 0;
-#pragma omp parallel for reduction(+ : count) schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for reduction(+ : count) schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!s.is_boundary(i) && !flag[i]) {
       double div = 0.0;

@@ -12,7 +12,7 @@ void pressure_acceleration(const ParticleSetOf<D>& s, const neighbors::PairListO
   const int n = s.size();
   const int ngauge = gauge_force ? static_cast<int>(gauge_force->size()) : 0;
   std::vector<V> total(ngauge);
-#pragma omp parallel if (n >= kParallelMinParticles)
+#pragma omp parallel if (run_parallel(n))
   {
     std::vector<V> gf(ngauge);
 #pragma omp for schedule(static)

@@ -20,7 +20,7 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
   // (at least 10 % of their row). A wall cluster tied to the material only through the edge
   // of the kernel would make the Neumann rows nearly singular.
   wet_.assign(n, 0);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!s.is_boundary(i)) continue;
     double material = 0.0, all = 0.0;
@@ -55,7 +55,7 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
   double* value = value_.data();
   double* b = b_.data();
   double* x = x_.data();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     const int ri = row_[i];
     if (ri < 0) continue;
@@ -125,7 +125,7 @@ void PressurePoisson::extend_to_dry_walls(const PoissonInputOf<D>& in, std::vect
   // would halve the pressure force of the pairs that reach it (a tank's side wall carried
   // 4-11 % less than rho g H^2 / 2, more so at finer spacings).
   // Each dry particle reads only material and wet-wall pressures, so they are set in place.
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!s.is_boundary(i) || wet_[i]) continue;
     double sw = 0.0, sp = 0.0;

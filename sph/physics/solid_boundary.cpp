@@ -13,7 +13,7 @@ void boundary_presented_velocity(const ParticleSetOf<D>& s,
   using V = Vec<D>;
   const int n = s.size();
   v_out.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!s.is_boundary(i)) {
       v_out[i] = v[i];

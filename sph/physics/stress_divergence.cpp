@@ -9,7 +9,7 @@ void add_stress_divergence(const neighbors::PairListOf<V>& pairs, const std::vec
                            const std::vector<double>& rho, const StressFields& st,
                            const std::vector<char>& active, std::vector<V>& acc) {
   const int n = pairs.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (!active[i]) continue;
     const double ri2 = 1.0 / (rho[i] * rho[i]);

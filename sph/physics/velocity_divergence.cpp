@@ -10,7 +10,7 @@ void velocity_divergence(const neighbors::PairListOf<Vec<D>>& pl, const std::vec
                          std::vector<double>& div) {
   const int n = pl.size();
   div.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {

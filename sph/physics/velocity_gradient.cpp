@@ -11,7 +11,7 @@ void velocity_gradient(const neighbors::PairList& pairs, const std::vector<doubl
                        const std::vector<char>& corrected, std::vector<VelocityGradient>& L) {
   const int n = pairs.size();
   L.assign(n, VelocityGradient{});
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     VelocityGradient g, B;   // B stored as a gradient: B.ab = sum V (x_j - x_i)_a dW/dx_b
     for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
@@ -44,7 +44,7 @@ void velocity_gradient(const neighbors::PairList3& pairs, const std::vector<doub
                        const std::vector<char>& corrected, std::vector<VelocityGradient3>& L) {
   const int n = pairs.size();
   L.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     // Nine scalar sums (the 3x3 struct accumulated through memory was a third of a step).
     double gxx = 0, gxy = 0, gxz = 0, gyx = 0, gyy = 0, gyz = 0, gzx = 0, gzy = 0, gzz = 0;

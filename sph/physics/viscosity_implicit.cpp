@@ -76,7 +76,7 @@ ImplicitViscosityStats ImplicitViscousSolver<D>::step(const ViscosityInputOf<D>&
     b[a] = b_[a].data();
     sol[a] = sol_[a].data();
   }
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     const int ri = row[i];
     if (ri < 0) continue;

@@ -10,7 +10,7 @@ template <int D>
 void wall_pressure(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pl,
                    const TaitEOS& eos, Vec<D> g, std::vector<double>& p, std::vector<double>& rho) {
   const int n = s.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int w = 0; w < n; ++w) {
     if (!s.is_boundary(w)) continue;
     double sw = 0.0, sp = 0.0;

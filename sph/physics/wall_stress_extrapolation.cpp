@@ -13,7 +13,7 @@ void extrapolate_wall_stress(ParticleSetOf<D>& s, const neighbors::PairListOf<Ve
   const bool mcc = !st.pc.empty();
   const int n = s.size();
   // Each wall particle reads only material stresses, so the walls are set in place.
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int w = 0; w < n; ++w) {
     if (!extrapolate[w]) continue;
     double sw = 0.0, xx = 0.0, yy = 0.0, zz = 0.0, xy = 0.0, pc = 0.0, e = 0.0;

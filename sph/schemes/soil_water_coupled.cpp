@@ -279,7 +279,7 @@ void SoilWaterCoupledOf<D>::update_densities(Particles& s, double dt) {
   drho_.assign(n, 0.0);
   // Continuity in the volume form: d rho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad W_ij, V_j
   // the mixture volume of j as its own phase sees it (walls: as water, as soil).
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWall) continue;
     const bool water = phase_[i] == kWater;
@@ -313,7 +313,7 @@ void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
   const int n = s.size();
   physics::velocity_gradient(soil_, m_s_, rho_s_, v_seen_, wall_mask_, L_);
   StressFields& st = s.stress;
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kSoil) continue;
     const Stress s0 = physics::stress_at<D>(st, i);
@@ -357,7 +357,7 @@ void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
   acc_.assign(n, V{});
   // Each row reads the pressure of water and wall neighbours only, so a soil particle's pore
   // pressure can be written in place.
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWater) {
       // -grad p / rho_w, the volume form sum_j V_j (p_i + p_j) grad W: V_j of a water

@@ -229,7 +229,7 @@ void SolidExplicitOf<D>::update_stress(Particles& s, double dt, StepReport& repo
   const int n = s.size();
   int plastic = 0;
   const Mode mode = p_.mode;
-#pragma omp parallel for schedule(static) reduction(+ : plastic) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) reduction(+ : plastic) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (extrapolated_[i]) continue;  // set from the material below
     const Stress s0 = physics::stress_at<D>(st, i);

@@ -126,7 +126,7 @@ template <int D>
 
 void WeaklyCompressibleOf<D>::prepare_output(Particles& s) {
   const int n = s.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMinParticles)
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int i = 0; i < n; ++i) {
     if (s.is_boundary(i)) {
       s.free_surface[i] = 0;

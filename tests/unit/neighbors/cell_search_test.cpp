@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <random>
 
 #ifdef _OPENMP
@@ -125,8 +127,10 @@ TEST(CellSearch, ThreeDimensionsEqualsBruteForce) {
 
 TEST(CellSearch, SerialAndParallelPathsEqualBruteForce) {
   // Below the parallel threshold (or on one thread) rows are made from each pair found once
-  // and transposed; past it, on two threads, each row is searched and sorted: both give the
-  // brute-force rows, with kept work arrays reused between calls.
+  // and transposed; past it each thread does so in its block of rows, and finds the pairs
+  // across blocks from both sides: all give the brute-force rows, with kept work arrays reused
+  // between calls. The points are in random order (most pairs cross blocks), then in cell
+  // order as a particle lattice is (few do), and in a sparse scene (the sorted-cell path).
   std::mt19937 rng(77);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec2> x(5000);
@@ -136,12 +140,29 @@ TEST(CellSearch, SerialAndParallelPathsEqualBruteForce) {
   sph::neighbors::CellSearchWork<Vec2> work;
 #ifdef _OPENMP
   const int saved = omp_get_max_threads();
-  for (int threads : {1, 2}) {
+  std::vector<Vec2> sorted = x;
+  std::sort(sorted.begin(), sorted.end(), [](const Vec2& p, const Vec2& q) {
+    const int cp = static_cast<int>(p.y / 0.02), cq = static_cast<int>(q.y / 0.02);
+    return cp != cq ? cp < cq : p.x < q.x;
+  });
+  NeighborRows sorted_truth;
+  sph::neighbors::brute_force_search(sorted, 0.02, sorted_truth);
+  std::vector<Vec2> sparse = x;
+  sparse[0] = {1e7, 3e6};   // a dense grid of 0.02 m cells would not fit
+  NeighborRows sparse_truth;
+  sph::neighbors::brute_force_search(sparse, 0.02, sparse_truth);
+  for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     NeighborRows rows;
     sph::neighbors::cell_search(x, 0.02, rows, work);
     EXPECT_EQ(rows.offset, truth.offset) << threads << " threads";
     EXPECT_EQ(rows.index, truth.index) << threads << " threads";
+    sph::neighbors::cell_search(sorted, 0.02, rows, work);
+    EXPECT_EQ(rows.offset, sorted_truth.offset) << threads << " threads, sorted";
+    EXPECT_EQ(rows.index, sorted_truth.index) << threads << " threads, sorted";
+    sph::neighbors::cell_search(sparse, 0.02, rows, work);
+    EXPECT_EQ(rows.offset, sparse_truth.offset) << threads << " threads, sparse";
+    EXPECT_EQ(rows.index, sparse_truth.index) << threads << " threads, sparse";
   }
   omp_set_num_threads(saved);
 #else

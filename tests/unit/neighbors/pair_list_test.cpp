@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -196,21 +197,46 @@ TEST(PairList, SplitRefusesAnAsymmetricTable) {
 
 TEST(PairList, SerialAndParallelBuildsAreTheSameBitForBit) {
   // The serial build evaluates each pair once and mirrors it; the parallel one (past the
-  // parallel threshold, on two threads) evaluates both rows: the lists must not differ.
+  // parallel threshold) gives each thread a block of rows, mirrors the pairs inside a block
+  // and evaluates those across blocks from both sides. The points are in random order, so
+  // about half the pairs cross blocks. On 2 and 3 threads, plain, split and periodic, the
+  // lists must not differ from the serial ones.
   const std::vector<Vec2> x = scatter(4000, 9);
   kn::Kernel2 kernel;
   ASSERT_TRUE(kn::make_kernel("bspline", 0.006, kernel));
-  nb::NeighborRows cand;
+  nb::NeighborRows cand, cand_periodic;
   nb::cell_search(x, 1.2 * kn::support_of(kernel), cand);
-  nb::PairList serial, parallel;
+  double lo = x[0].x, hi = x[0].x;
+  for (const Vec2& p : x) {
+    lo = std::min(lo, p.x);
+    hi = std::max(hi, p.x);
+  }
+  const nb::PeriodicX period{lo, hi - lo + 1e-3};
+  nb::periodic_cell_search(x, 1.2 * kn::support_of(kernel), period, cand_periodic);
+  std::vector<char> group(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) group[i] = static_cast<char>((i * 7) % 3);
+  const nb::PairSplit split{&group, 3, {-1, 0, 1, 0, 0, 2, 1, 2, 1}};
 #ifdef _OPENMP
   const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  nb::build_pairs(x, cand, kernel, serial);
-  omp_set_num_threads(2);
-  nb::build_pairs(x, cand, kernel, parallel);
+  auto build = [&](int threads, nb::PairList& plain, nb::PairList& periodic, nb::PairList* lists) {
+    omp_set_num_threads(threads);
+    nb::build_pairs(x, cand, kernel, plain);
+    nb::build_pairs(x, cand_periodic, kernel, periodic, period);
+    nb::PairList* out[3] = {&lists[0], &lists[1], &lists[2]};
+    nb::build_pairs(x, cand, kernel, split, out, 3);
+  };
+  nb::PairList serial, serial_periodic, serial_lists[3];
+  build(1, serial, serial_periodic, serial_lists);
+  EXPECT_GT(serial_periodic.pairs(), serial.pairs());   // pairs across the periodic ends
+  for (int threads : {2, 3}) {
+    SCOPED_TRACE(threads);
+    nb::PairList parallel, parallel_periodic, parallel_lists[3];
+    build(threads, parallel, parallel_periodic, parallel_lists);
+    expect_same_lists(serial, parallel);
+    expect_same_lists(serial_periodic, parallel_periodic);
+    for (int c = 0; c < 3; ++c) expect_same_lists(serial_lists[c], parallel_lists[c]);
+  }
   omp_set_num_threads(saved);
-  expect_same_lists(serial, parallel);
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif
