@@ -11,6 +11,15 @@
 //
 // A is a SymmetricRows view (physics/symmetric_rows.h). Storage survives between calls, so a
 // time loop that solves a system of about the same size each step does not allocate.
+//
+// Large systems are cut into blocks of consecutive rows (at least `rows_per_block` each; one
+// block below twice that). The factor is IC(0) in an order that numbers each block's rows
+// that couple to no lower block first, block after block, and the separator (the rows that
+// do) last: the blocks' parts of L are independent, so they factorise and sweep in parallel,
+// and only the separator (a few rows along each cut) runs on one thread; no coupling is
+// dropped. The dot products sum block by block in order. The blocks follow the system's size
+// alone, so a solve gives the same bits on any number of threads; one block is the plain
+// IC(0) in the given order, with serial sums.
 #include <vector>
 
 #include "sph/physics/symmetric_rows.h"
@@ -37,15 +46,34 @@ class ConjugateGradientIC0 {
   CgStats solve(const SymmetricRows& A, const double* const* b, double* const* x, int count,
                 double tolerance, int max_iterations);
   bool factorised() const { return factorised_; }
+  // Rows per block (default kRowsPerBlock); takes effect at the next factorize.
+  void set_rows_per_block(int rows) { rows_per_block_ = rows > 0 ? rows : kRowsPerBlock; }
+  int blocks() const { return static_cast<int>(block_.size()) - 1; }
+  static constexpr int kRowsPerBlock = 8000;
 
  private:
   template <int C>
   CgStats run(const SymmetricRows& A, const double* const* b, double* const* x,
               double tolerance, int max_iterations);
   template <int C>
-  void precondition(const double* r, double* z) const;
+  void precondition(const double* r, double* z);
+  template <int C>
+  void forward(int lo, int hi, const double* r, double* z) const;
+  template <int C>
+  void backward(int lo, int hi, double* z) const;
+  template <int C>
+  double dot(const double* a, const double* b, int c) const;
+  void order_rows(const SymmetricRows& A);
+  void factorize_rows(int lo, int hi, bool& ok);
 
   bool factorised_ = false;
+  int rows_per_block_ = kRowsPerBlock;
+  std::vector<int> block_;       // block b holds rows [block_[b], block_[b+1])
+  std::vector<double> partial_;  // one partial sum per block
+  std::vector<int> perm_, iperm_;  // factor's order -> unknown, and back (empty: one block)
+  std::vector<int> segment_;     // the factor's order: block b's rows [segment_[b], segment_[b+1]), then the separator
+  std::vector<char> separator_;
+  std::vector<double> rp_, zp_;  // r and z in the factor's order
   std::vector<int> lstart_;      // row i of L strictly below the diagonal: [lstart_[i], lstart_[i+1])
   std::vector<int> lcol_;
   std::vector<double> lval_;

@@ -1,7 +1,9 @@
 // IC(0) conjugate gradients: the solution of a direct factorisation within the tolerance, the
 // exact factor where Cholesky makes no fill (one iteration), fewer iterations than the
 // diagonal preconditioner, the diagonal fallback where IC(0) breaks down on an SPD matrix
-// (Kershaw 1978), and a zero right-hand side.
+// (Kershaw 1978), and a zero right-hand side. In blocks (the separator ordering of large
+// systems): the same solution in about the iterations of one block, the same bits on any
+// number of threads, and the diagonal fallback when one block breaks down.
 #include "sph/physics/conjugate_gradient_ic0.h"
 
 #include "tests/unit/support/five_point_laplacian.h"
@@ -12,6 +14,10 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace {
 
@@ -153,6 +159,80 @@ TEST(ConjugateGradientIC0, ZeroRightHandSideGivesZero) {
   EXPECT_TRUE(st.converged);
   EXPECT_EQ(st.iterations, 0);
   EXPECT_EQ(x.norm(), 0.0);
+}
+
+TEST(ConjugateGradientIC0, BlocksGiveTheSolutionAndTheSameBitsOnAnyNumberOfThreads) {
+  // A 60 x 60 grid in four blocks of 15 grid lines: each cut puts the first line of the
+  // block above it into the separator (4 x 60 ... 3 x 60 rows), and the factor keeps every
+  // coupling, so CG needs about the iterations of one block.
+  const Eigen::SparseMatrix<double> K = laplacian(60);
+  const int n = K.rows();
+  const Eigen::VectorXd b = ramp(n);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+  const Eigen::VectorXd exact = ldlt.solve(b);
+  ConjugateGradientIC0 whole;
+  ASSERT_TRUE(whole.factorize(rows_of(K)));
+  EXPECT_EQ(whole.blocks(), 1);
+  Eigen::VectorXd x1 = Eigen::VectorXd::Zero(n);
+  const int one_block = solve(whole, K, b, x1, 1e-10, 1000).iterations;
+  std::vector<Eigen::VectorXd> x;
+  std::vector<int> iterations;
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  const std::vector<int> teams = {1, 2, 3};
+#else
+  const std::vector<int> teams = {1};
+#endif
+  for (int threads : teams) {
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
+    ConjugateGradientIC0 cg;
+    cg.set_rows_per_block(n / 4);
+    ASSERT_TRUE(cg.factorize(rows_of(K)));
+    EXPECT_EQ(cg.blocks(), 4);
+    x.push_back(Eigen::VectorXd::Zero(n));
+    const CgStats st = solve(cg, K, b, x.back(), 1e-10, 1000);
+    EXPECT_TRUE(st.converged);
+    EXPECT_LT((K * x.back() - b).norm() / b.norm(), 1e-9);
+    EXPECT_LT((x.back() - exact).norm() / exact.norm(), 1e-8);
+    iterations.push_back(st.iterations);
+  }
+#ifdef _OPENMP
+  omp_set_num_threads(saved);
+#endif
+  EXPECT_LE(iterations[0], 1.2 * one_block) << "blocks " << iterations[0] << ", one " << one_block;
+  for (std::size_t t = 1; t < x.size(); ++t) {
+    EXPECT_EQ(iterations[t], iterations[0]);
+    for (int i = 0; i < n; ++i) ASSERT_EQ(x[t][i], x[0][i]) << teams[t] << " threads, row " << i;
+  }
+}
+
+TEST(ConjugateGradientIC0, ABlockThatBreaksDownSendsTheSolveToTheDiagonal) {
+  // Two blocks: a Laplacian's rows, then Kershaw's matrix (see above), uncoupled so that
+  // the order stays as given; the second block's last pivot fails, so the whole solve takes the diagonal preconditioner
+  // and still converges.
+  const double a[4][4] = {{3, -2, 0, 2}, {-2, 3, -2, 0}, {0, -2, 3, -2}, {2, 0, -2, 3}};
+  const Eigen::SparseMatrix<double> L = laplacian(2);
+  std::vector<Eigen::Triplet<double>> t;
+  for (int k = 0; k < L.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(L, k); it; ++it)
+      t.emplace_back(it.row(), it.col(), it.value());
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      if (a[i][j] != 0) t.emplace_back(4 + i, 4 + j, a[i][j]);
+  const Eigen::SparseMatrix<double> K = from_triplets(8, t);
+  ASSERT_EQ(Eigen::MatrixXd(K).llt().info(), Eigen::Success);  // SPD
+  ConjugateGradientIC0 cg;
+  cg.set_rows_per_block(4);
+  EXPECT_FALSE(cg.factorize(rows_of(K)));
+  EXPECT_EQ(cg.blocks(), 2);
+  Eigen::VectorXd b(8);
+  b << 1, 2, 3, 4, 5, 6, 7, 8;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(8);
+  const CgStats st = solve(cg, K, b, x, 1e-12, 100);
+  EXPECT_TRUE(st.converged);
+  EXPECT_LT((K * x - b).norm(), 1e-10 * b.norm());
 }
 
 }  // namespace
