@@ -105,7 +105,7 @@ bool ConjugateGradientIC0::factorize(const SymmetricRows& A) {
   const int* outer = A.outer;
   const int* inner = A.inner;
   const double* value = A.value;
-  const int blocks = std::max(1, n / rows_per_block_);
+  const int blocks = std::max(1, std::min(kMaxBlocks, n / rows_per_block_));
   block_.resize(blocks + 1);
   for (int b = 0; b <= blocks; ++b)
     block_[b] = static_cast<int>(static_cast<long>(n) * b / blocks);

@@ -49,7 +49,8 @@ class ConjugateGradientIC0 {
   // Rows per block (default kRowsPerBlock); takes effect at the next factorize.
   void set_rows_per_block(int rows) { rows_per_block_ = rows > 0 ? rows : kRowsPerBlock; }
   int blocks() const { return static_cast<int>(block_.size()) - 1; }
-  static constexpr int kRowsPerBlock = 8000;
+  static constexpr int kRowsPerBlock = 20000;
+  static constexpr int kMaxBlocks = 4;   // each cut costs iterations (10^6 particles in 62 blocks: +18 %)
 
  private:
   template <int C>
