@@ -32,6 +32,18 @@ void multiply(const SymmetricRows& A, const double* p, double* y) {
   }
 }
 
+// f(b) for each block b of `blocks`, the blocks on the team's threads; one block runs
+// inline, outside any OpenMP construct.
+template <class F>
+void each_block(int blocks, F&& f) {
+  if (blocks == 1) {
+    f(0);
+    return;
+  }
+#pragma omp parallel for schedule(static)
+  for (int b = 0; b < blocks; ++b) f(b);
+}
+
 }  // namespace
 
 // The ordering of the unknowns for the factor. One block: as given. Several: the rows of
@@ -69,12 +81,24 @@ void ConjugateGradientIC0::order_rows(const SymmetricRows& A) {
   for (int k = 0; k < n; ++k) iperm_[perm_[k]] = k;
 }
 
-// Rows [lo, hi) of L (in the factor's order), their pattern and A's values in place:
+// Rows [lo, hi) of L (in the factor's order), their pattern and A's values in place (or, in
+// the given order, read from A):
 // L_ik = (A_ik - sum_{m < k} L_im L_km) / L_kk over the pattern of A, k ascending (so that
 // every L_im it reads is done), then L_ii from the row's squares. ok turns false at a pivot
 // that is not positive.
-void ConjugateGradientIC0::factorize_rows(int lo, int hi, bool& ok) {
+void ConjugateGradientIC0::factorize_rows(const SymmetricRows* A, int lo, int hi, bool& ok) {
   for (int i = lo; i < hi && ok; ++i) {
+    if (A) {
+      // The given order: row i's lower pattern is the start of its sorted row of A, read
+      // here, in the pass that factorises it.
+      int t = lstart_[i];
+      int k = A->outer[i];
+      for (; k < A->outer[i + 1] && A->inner[k] < i; ++k, ++t) {
+        lcol_[t] = A->inner[k];
+        lval_[t] = A->value[k];
+      }
+      inv_diag_[i] = k < A->outer[i + 1] && A->inner[k] == i ? A->value[k] : 0.0;
+    }
     // Row i is scattered into a dense work row: its entries off the pattern stay zero, so
     // the sum over row k's columns needs no test of which ones row i shares (row k's
     // columns are all below k, whose values in the work row are final by then). Blocks
@@ -117,17 +141,26 @@ bool ConjugateGradientIC0::factorize(const SymmetricRows& A) {
   lstart_.resize(n + 1);
   inv_diag_.resize(n);
   lstart_[0] = 0;
-  for (int k = 0; k < n; ++k) {
-    const int i = old_of(k);
-    int c = 0;
-    for (int e = outer[i]; e < outer[i + 1]; ++e) c += new_of(inner[e]) < k;
-    lstart_[k + 1] = lstart_[k] + c;
+  if (!permuted) {
+    for (int i = 0; i < n; ++i) {
+      int c = 0;
+      for (int e = outer[i]; e < outer[i + 1] && inner[e] < i; ++e) ++c;
+      lstart_[i + 1] = lstart_[i] + c;
+    }
+  } else {
+    for (int k = 0; k < n; ++k) {
+      const int i = old_of(k);
+      int c = 0;
+      for (int e = outer[i]; e < outer[i + 1]; ++e) c += new_of(inner[e]) < k;
+      lstart_[k + 1] = lstart_[k] + c;
+    }
   }
   lcol_.resize(lstart_[n]);
   lval_.resize(lstart_[n]);
-  // The lower pattern in the factor's order, sorted (the separator's rows mix blocks), with
-  // A's values; A_ii waits in inv_diag_.
-#pragma omp parallel for schedule(static) if (permuted && run_parallel(n))
+  // In blocks: the lower pattern in the factor's order, sorted (the separator's rows mix
+  // blocks), with A's values; A_ii waits in inv_diag_.
+  if (permuted) {
+#pragma omp parallel for schedule(static) if (run_parallel(n))
   for (int k = 0; k < n; ++k) {
     const int i = old_of(k);
     int t = lstart_[k];
@@ -148,13 +181,18 @@ bool ConjugateGradientIC0::factorize(const SymmetricRows& A) {
     }
     inv_diag_[k] = aii;
   }
+  }
   // Zero between rows and calls; grown, never shrunk (assign would reallocate whenever the
   // number of unknowns creeps up).
   if (work_.size() < static_cast<std::size_t>(n)) work_.resize(n, 0.0);
   bool ok = true;
-#pragma omp parallel for schedule(static) reduction(&& : ok) if (blocks > 1)
-  for (int b = 0; b < blocks; ++b) factorize_rows(segment_[b], segment_[b + 1], ok);
-  if (ok) factorize_rows(segment_[blocks], segment_[blocks + 1], ok);
+  if (!permuted) {
+    factorize_rows(&A, 0, n, ok);
+  } else {
+#pragma omp parallel for schedule(static) reduction(&& : ok)
+    for (int b = 0; b < blocks; ++b) factorize_rows(nullptr, segment_[b], segment_[b + 1], ok);
+    if (ok) factorize_rows(nullptr, segment_[blocks], segment_[blocks + 1], ok);
+  }
   factorised_ = ok;
   if (!factorised_) {
     // Diagonal preconditioner: z = r / diag(A), in the unknowns' own order.
@@ -174,13 +212,12 @@ template <int C>
 double ConjugateGradientIC0::dot(const double* a, const double* b, int c) const {
   const int blocks = static_cast<int>(partial_.size());
   double* part = const_cast<double*>(partial_.data());
-#pragma omp parallel for schedule(static) if (blocks > 1)
-  for (int k = 0; k < blocks; ++k) {
+  each_block(blocks, [&](int k) {
     double s = 0.0;
     for (int i = block_[k]; i < block_[k + 1]; ++i)
       s += a[static_cast<std::size_t>(i) * C + c] * b[static_cast<std::size_t>(i) * C + c];
     part[k] = s;
-  }
+  });
   double s = 0.0;
   for (int k = 0; k < blocks; ++k) s += part[k];
   return s;
@@ -295,27 +332,26 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
     partial_.resize(1);
   }
   const int blocks = static_cast<int>(block_.size()) - 1;
-  const bool par = blocks > 1;
   double* part = partial_.data();
   auto total = [&] {
     double t = 0.0;
     for (int k = 0; k < blocks; ++k) t += part[k];
     return t;
   };
-#pragma omp parallel for schedule(static) if (par)
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < C; ++c) p[i * C + c] = x[c][i];
+  each_block(blocks, [&](int k) {
+    for (int i = block_[k]; i < block_[k + 1]; ++i)
+      for (int c = 0; c < C; ++c) p[i * C + c] = x[c][i];
+  });
   multiply<C>(A, p, q);
   bool any = false;
   for (int c = 0; c < C; ++c) {
     iterations[c] = 0;
     const double* bc = b[c];
-#pragma omp parallel for schedule(static) if (par)
-    for (int k = 0; k < blocks; ++k) {
+    each_block(blocks, [&](int k) {
       double s = 0.0;
       for (int i = block_[k]; i < block_[k + 1]; ++i) s += bc[i] * bc[i];
       part[k] = s;
-    }
+    });
     bb[c] = total();
     active[c] = false;
     rr[c] = 0.0;
@@ -323,8 +359,9 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
       std::fill(x[c], x[c] + n, 0.0);
       continue;
     }
-#pragma omp parallel for schedule(static) if (par)
-    for (int i = 0; i < n; ++i) r[i * C + c] = bc[i] - q[i * C + c];
+    each_block(blocks, [&](int k) {
+      for (int i = block_[k]; i < block_[k + 1]; ++i) r[i * C + c] = bc[i] - q[i * C + c];
+    });
     threshold[c] = std::max(tolerance * tolerance * bb[c], std::numeric_limits<double>::min());
     rr[c] = dot<C>(r, r, c);
     active[c] = !(rr[c] < threshold[c]);
@@ -332,8 +369,9 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
   }
   if (any) {
     precondition<C>(r, z);
-#pragma omp parallel for schedule(static) if (par)
-    for (std::size_t k = 0; k < size; ++k) p[k] = z[k];
+    each_block(blocks, [&](int k) {
+      for (std::size_t e = static_cast<std::size_t>(block_[k]) * C; e < static_cast<std::size_t>(block_[k + 1]) * C; ++e) p[e] = z[e];
+    });
     for (int c = 0; c < C; ++c) rz[c] = dot<C>(r, z, c);
   }
   while (any) {
@@ -355,8 +393,7 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
       }
       const double alpha = rz[c] / pq;
       double* xx = x[c];
-#pragma omp parallel for schedule(static) if (par)
-      for (int k = 0; k < blocks; ++k) {
+      each_block(blocks, [&](int k) {
         double s = 0.0;
         for (int i = block_[k]; i < block_[k + 1]; ++i) {
           xx[i] += alpha * p[i * C + c];
@@ -364,7 +401,7 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
           s += r[i * C + c] * r[i * C + c];
         }
         part[k] = s;
-      }
+      });
       rr[c] = total();
       if (rr[c] < threshold[c]) active[c] = false;
       any = any || active[c];
@@ -376,8 +413,9 @@ CgStats ConjugateGradientIC0::run(const SymmetricRows& A, const double* const* b
       const double rz_old = rz[c];
       rz[c] = dot<C>(r, z, c);
       const double beta = rz[c] / rz_old;
-#pragma omp parallel for schedule(static) if (par)
-      for (int i = 0; i < n; ++i) p[i * C + c] = z[i * C + c] + beta * p[i * C + c];
+      each_block(blocks, [&](int k) {
+        for (int i = block_[k]; i < block_[k + 1]; ++i) p[i * C + c] = z[i * C + c] + beta * p[i * C + c];
+      });
     }
   }
   for (int c = 0; c < C; ++c) {

@@ -65,7 +65,7 @@ class ConjugateGradientIC0 {
   template <int C>
   double dot(const double* a, const double* b, int c) const;
   void order_rows(const SymmetricRows& A);
-  void factorize_rows(int lo, int hi, bool& ok);
+  void factorize_rows(const SymmetricRows* A, int lo, int hi, bool& ok);
 
   bool factorised_ = false;
   int rows_per_block_ = kRowsPerBlock;
