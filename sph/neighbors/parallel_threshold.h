@@ -25,4 +25,10 @@ inline bool run_serial(int n) {
 }
 inline bool run_parallel(int n) { return !run_serial(n); }
 
+// Loops of a few flops per particle (the vector updates of an iterative solve, many a step)
+// pay for a team only on longer runs: the soil-water drag's CG at 1,818 particles (the
+// embankment) took 6 % longer on two threads than on one with the threshold above.
+constexpr int kParallelMinLight = 4000;
+inline bool run_parallel_light(int n) { return n >= kParallelMinLight && run_parallel(n); }
+
 }  // namespace sph

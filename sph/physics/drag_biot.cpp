@@ -73,7 +73,7 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   const int n = cross.size();
   DragSolve out;
   if (n == 0 || cross.pairs() == 0) return out;
-  const bool parallel = run_parallel(n);
+  const bool parallel = run_parallel_light(n);
   const double W0 = soil_pairs.W0;
   auto factor = [&](int p) { return scale ? (*scale)[p] : 1.0; };
   const std::vector<double>& own = w.own;
@@ -248,13 +248,12 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
   for (int i = 0; i < n; ++i) w.u[i] = warm ? v[i] + w.change[i] : v[i];
   // r = M v - (M + dt K) u.
   apply_K(w.u, w.Ku);
+  // The sums run serially, in order, so that the solve gives the same bits on any number
+  // of threads.
+#pragma omp parallel for schedule(static) if (parallel)
+  for (int i = 0; i < n; ++i) w.r[i] = (v[i] - w.u[i]) * (1.0 / im[i]) - w.Ku[i] * dt;
   double bnorm2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : bnorm2) if (parallel)
-  for (int i = 0; i < n; ++i) {
-    const double mi = 1.0 / im[i];
-    w.r[i] = (v[i] - w.u[i]) * mi - w.Ku[i] * dt;
-    bnorm2 += norm2(v[i] * mi) / w.diag[i];
-  }
+  for (int i = 0; i < n; ++i) bnorm2 += norm2(v[i] * (1.0 / im[i])) / w.diag[i];
   // The residual is judged in the diagonal's norm, whichever preconditioner runs.
   auto residual_norm = [&]() {
     double s2 = 0.0;
@@ -276,12 +275,10 @@ DragSolve apply_biot_drag(const neighbors::PairListOf<V>& cross,
                                std::to_string(kMaxIterations) + " iterations (relative residual " +
                                std::to_string(res / b_norm) + ")");
     apply_K(w.p, w.q);
+#pragma omp parallel for schedule(static) if (parallel)
+    for (int i = 0; i < n; ++i) w.q[i] = w.p[i] * (1.0 / im[i]) + w.q[i] * dt;
     double pq = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : pq) if (parallel)
-    for (int i = 0; i < n; ++i) {
-      w.q[i] = w.p[i] * (1.0 / im[i]) + w.q[i] * dt;
-      pq += dot(w.p[i], w.q[i]);
-    }
+    for (int i = 0; i < n; ++i) pq += dot(w.p[i], w.q[i]);
     const double alpha = rz / pq;
 #pragma omp parallel for schedule(static) if (parallel)
     for (int i = 0; i < n; ++i) {
