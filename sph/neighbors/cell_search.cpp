@@ -84,13 +84,8 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
   const std::vector<int>& previous = out.offset;
 #pragma omp parallel
   {
-#ifdef _OPENMP
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-    const int threads = 1, t = 0;
-#endif
-    const int a = block_start(previous, n, t, threads);
-    const int b = block_start(previous, n, t + 1, threads);
+    int a, b;
+    thread_block(previous, n, a, b);
 #pragma omp barrier
     for (int i = a; i < b; ++i) {
       int c = 0, below = 0, above = 0;

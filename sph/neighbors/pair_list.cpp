@@ -25,14 +25,35 @@ void size_list(PairListOf<V>& out, std::size_t total) {
   out.gradW.resize(total);
 }
 
-// Writes one pair into slot p of a list.
+// One pair's values: d = x_i - x_j, r = |d|, W and grad_i W.
 template <class V>
-inline void put(PairListOf<V>& out, int p, int j, const V& d, double r, double w, const V& gw) {
+struct PairValues {
+  V d, gw;
+  double r, w;
+};
+
+// Writes one pair into slot p of a list (mirrored: as seen from j, exact under the swap).
+template <class V>
+inline void put(PairListOf<V>& out, int p, int j, const PairValues<V>& q, bool mirrored = false) {
   out.j[p] = j;
-  out.rij[p] = d;
-  out.r[p] = r;
-  out.W[p] = w;
-  out.gradW[p] = gw;
+  out.rij[p] = mirrored ? -q.d : q.d;
+  out.r[p] = q.r;
+  out.W[p] = q.w;
+  out.gradW[p] = mirrored ? -q.gw : q.gw;
+}
+
+// The values of the pair (x_i, x_j), false when it lies outside the support (s2 = support^2).
+template <class V, class K>
+inline bool pair_at(const K& kernel, const PeriodicX& per, double s2, const V& xi, const V& xj,
+                    PairValues<V>& q) {
+  q.d = per.separation(xi, xj);
+  const double d2 = norm2(q.d);
+  if (d2 >= s2) return false;
+  q.r = std::sqrt(d2);
+  double g;
+  kernel.W_gradient(q.r, q.w, g);
+  q.gw = q.r > 0.0 ? q.d * g : V{};
+  return true;
 }
 
 // Serial: each pair is evaluated once, from the row of its lower index, and written to both
@@ -79,18 +100,12 @@ void build_serial(const std::vector<V>& x, const NeighborRows& cand, const K& ke
     const V xi = x[i];
     for (int k = upper[i]; k < cand.offset[i + 1]; ++k) {
       const int j = cand.index[k];
-      const V d = per.separation(xi, x[j]);
-      const double d2 = norm2(d);
-      if (d2 >= s2) continue;
       const int c = list(i, j);
-      if (c < 0) continue;
-      const double r = std::sqrt(d2);
-      double w, g;
-      kernel.W_gradient(r, w, g);
-      const V gw = r > 0.0 ? d * g : V{};
+      PairValues<V> q;
+      if (c < 0 || !pair_at(kernel, per, s2, xi, x[j], q)) continue;
       PairListOf<V>& out = *outs[c];
-      put(out, out.fill_[i]++, j, d, r, w, gw);
-      put(out, out.fill_[j]++, i, -d, r, w, -gw);
+      put(out, out.fill_[i]++, j, q);
+      put(out, out.fill_[j]++, i, q, true);
     }
   }
 }
@@ -111,13 +126,8 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
   for (int c = 0; c < lists; ++c) outs[c]->fill_.resize(n + 1);
 #pragma omp parallel
   {
-#ifdef _OPENMP
-    const int threads = omp_get_num_threads(), t = omp_get_thread_num();
-#else
-    const int threads = 1, t = 0;
-#endif
-    const int a = block_start(cand.offset, n, t, threads);
-    const int b = block_start(cand.offset, n, t + 1, threads);
+    int a, b;
+    thread_block(cand.offset, n, a, b);
     for (int i = a; i < b; ++i) {
       int count[kMaxPairLists] = {}, below[kMaxPairLists] = {};
       const V xi = x[i];
@@ -152,21 +162,15 @@ void build_parallel(const std::vector<V>& x, const NeighborRows& cand, const K& 
       for (int k = cand.offset[i]; k < cand.offset[i + 1]; ++k) {
         const int j = cand.index[k];
         if (j >= a && j < i) continue;   // mirrored from row j
-        const V d = per.separation(xi, x[j]);
-        const double d2 = norm2(d);
-        if (d2 >= s2) continue;
         const int c = list(i, j);
-        if (c < 0) continue;
-        const double r = std::sqrt(d2);
-        double w, g;
-        kernel.W_gradient(r, w, g);
-        const V gw = r > 0.0 ? d * g : V{};
+        PairValues<V> q;
+        if (c < 0 || !pair_at(kernel, per, s2, xi, x[j], q)) continue;
         PairListOf<V>& out = *outs[c];
         if (j < a) {
-          put(out, lead[c]++, j, d, r, w, gw);
+          put(out, lead[c]++, j, q);
         } else {
-          put(out, out.fill_[i]++, j, d, r, w, gw);
-          if (j < b) put(out, out.fill_[j]++, i, -d, r, w, -gw);
+          put(out, out.fill_[i]++, j, q);
+          if (j < b) put(out, out.fill_[j]++, i, q, true);
         }
       }
     }

@@ -6,6 +6,10 @@
 #include <algorithm>
 #include <vector>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace sph::neighbors {
 
 inline int block_start(const std::vector<int>& prefix, int n, int t, int blocks) {
@@ -16,6 +20,17 @@ inline int block_start(const std::vector<int>& prefix, int n, int t, int blocks)
   const long target = static_cast<long>(prefix[n]) * t / blocks;
   const auto it = std::lower_bound(prefix.begin(), prefix.begin() + n, target);
   return static_cast<int>(it - prefix.begin());
+}
+
+// The block [a, b) of the calling thread of a parallel region, by block_start.
+inline void thread_block(const std::vector<int>& prefix, int n, int& a, int& b) {
+#ifdef _OPENMP
+  const int threads = omp_get_num_threads(), t = omp_get_thread_num();
+#else
+  const int threads = 1, t = 0;
+#endif
+  a = block_start(prefix, n, t, threads);
+  b = block_start(prefix, n, t + 1, threads);
 }
 
 }  // namespace sph::neighbors
