@@ -10,7 +10,7 @@ DEBS     = cmake g++ make libeigen3-dev libboost-filesystem-dev libgtest-dev gnu
 export OMP_NUM_THREADS ?= 2
 export OMP_WAIT_POLICY ?= PASSIVE
 
-.PHONY: all deps build tools demo test run plots bench bench-scale flume-geometry figures validate references clean help
+.PHONY: all deps build tools demo test run plots bench bench-scale bench-threads flume-geometry figures validate references clean help
 
 all: build
 
@@ -23,6 +23,7 @@ help:
 	@echo "make figures         the book's figures into figures/ (also make fig-4.2 ...)"
 	@echo "make bench           error against run time tables (docs/benchmarks.md)"
 	@echo "make bench-scale     cost against particle count, 10^3 to 10^6 (docs/benchmarks.md)"
+	@echo "make bench-threads   each mode's speed-up from 1 to 2 threads at 10^5 particles"
 	@echo "make flume-geometry  the flume of book 4.2.2 in three set-ups (docs/validation-bingham.md)"
 	@echo "make references      regenerate reference/ (the stored outputs the tests diff against; docs/references.md)"
 
@@ -87,6 +88,9 @@ bench: build
 
 bench-scale: build
 	bench/scale.sh $(BIN) $(OUT)/bench-scale
+
+bench-threads: build
+	bench/threads.sh $(BIN) $(OUT)/bench-threads
 
 # The flume of book 4.2.2 in three set-ups (docs/validation-bingham.md); FLUME_SPACING=0.01.
 flume-geometry: build

@@ -3,7 +3,8 @@
 # about 10^3, 10^4, 10^5 and 10^6 particles (SCALE_SIZES to choose; the spacing follows
 # N ~ dx^-2 in 2D, dx^-3 in 3D, the step follows dx) and run for a few steps from its initial
 # state; the rows give particles, steps and sub-steps, wall time (median of SCALE_RUNS runs,
-# 3 by default, one run of a fifth of the steps for the 10^6 points; SCALE_CASES selects cases), particle-steps/s over the sub-steps, pressure
+# 3 by default, one run of a fifth of the steps for the 10^6 points; SCALE_CASES selects cases,
+# SCALE_STEPS_FACTOR multiplies the steps), particle-steps/s over the sub-steps, pressure
 # iterations and wall time per step, peak memory per particle and the threads used. OUT/scale.md holds the
 # table, OUT/scale.png the time per particle-step against N on log-log axes.
 set -eu
@@ -61,7 +62,7 @@ echo "$CASES" | while IFS=: read -r label scene dim dx0 dt0 steps extra; do
     rm -rf "$trial"
     dt=$(awk -v t="$dt0" -v d="$dx" -v d0="$dx0" 'BEGIN{printf "%.4g", t * d / d0}')
     # The 10^6 points: one run of a fifth of the steps (at least 2).
-    runs=$RUNS; n=$steps
+    runs=$RUNS; n=$((steps * ${SCALE_STEPS_FACTOR:-1}))
     if [ "$target" = 1e6 ]; then runs=1; n=$(( steps / 5 > 2 ? steps / 5 : 2 )); fi
     d="$OUT/$label/N$target"
     # shellcheck disable=SC2086
