@@ -69,8 +69,8 @@ void ConjugateGradientIC0::order_rows(const SymmetricRows& A) {
   for (int b = 0; b < blocks; ++b) {
     segment_[b] = next;
     for (int i = block_[b]; i < block_[b + 1]; ++i) {
-      for (int k = A.outer[i]; k < A.outer[i + 1] && A.inner[k] < block_[b]; ++k)
-        in_separator[i] = 1;
+      // Rows are sorted: the first column is the lowest.
+      in_separator[i] = A.outer[i] < A.outer[i + 1] && A.inner[A.outer[i]] < block_[b];
       if (!in_separator[i]) perm_[next++] = i;
     }
   }
@@ -136,51 +136,52 @@ bool ConjugateGradientIC0::factorize(const SymmetricRows& A) {
   partial_.resize(blocks);
   order_rows(A);
   const bool permuted = !perm_.empty();
-  auto old_of = [&](int k) { return permuted ? perm_[k] : k; };
-  auto new_of = [&](int i) { return permuted ? iperm_[i] : i; };
   lstart_.resize(n + 1);
   inv_diag_.resize(n);
   lstart_[0] = 0;
   if (!permuted) {
+    // Row i's lower pattern is the start of its sorted row of A (copied by factorize_rows).
     for (int i = 0; i < n; ++i) {
       int c = 0;
       for (int e = outer[i]; e < outer[i + 1] && inner[e] < i; ++e) ++c;
       lstart_[i + 1] = lstart_[i] + c;
     }
+    lcol_.resize(lstart_[n]);
+    lval_.resize(lstart_[n]);
   } else {
+    // The lower pattern in the factor's order, sorted (the separator's rows mix blocks), with
+    // A's values; A_ii waits in inv_diag_.
+    const int* perm = perm_.data();
+    const int* iperm = iperm_.data();
     for (int k = 0; k < n; ++k) {
-      const int i = old_of(k);
+      const int i = perm[k];
       int c = 0;
-      for (int e = outer[i]; e < outer[i + 1]; ++e) c += new_of(inner[e]) < k;
+      for (int e = outer[i]; e < outer[i + 1]; ++e) c += iperm[inner[e]] < k;
       lstart_[k + 1] = lstart_[k] + c;
     }
-  }
-  lcol_.resize(lstart_[n]);
-  lval_.resize(lstart_[n]);
-  // In blocks: the lower pattern in the factor's order, sorted (the separator's rows mix
-  // blocks), with A's values; A_ii waits in inv_diag_.
-  if (permuted) {
+    lcol_.resize(lstart_[n]);
+    lval_.resize(lstart_[n]);
 #pragma omp parallel for schedule(static) if (run_parallel(n))
-  for (int k = 0; k < n; ++k) {
-    const int i = old_of(k);
-    int t = lstart_[k];
-    double aii = 0.0;
-    for (int e = outer[i]; e < outer[i + 1]; ++e) {
-      const int c = new_of(inner[e]);
-      if (c < k) {
-        int u = t++;
-        for (; u > lstart_[k] && lcol_[u - 1] > c; --u) {
-          lcol_[u] = lcol_[u - 1];
-          lval_[u] = lval_[u - 1];
+    for (int k = 0; k < n; ++k) {
+      const int i = perm[k];
+      int t = lstart_[k];
+      double aii = 0.0;
+      for (int e = outer[i]; e < outer[i + 1]; ++e) {
+        const int c = iperm[inner[e]];
+        if (c < k) {
+          int u = t++;
+          for (; u > lstart_[k] && lcol_[u - 1] > c; --u) {
+            lcol_[u] = lcol_[u - 1];
+            lval_[u] = lval_[u - 1];
+          }
+          lcol_[u] = c;
+          lval_[u] = value[e];
+        } else if (c == k) {
+          aii = value[e];
         }
-        lcol_[u] = c;
-        lval_[u] = value[e];
-      } else if (c == k) {
-        aii = value[e];
       }
+      inv_diag_[k] = aii;
     }
-    inv_diag_[k] = aii;
-  }
   }
   // Zero between rows and calls; grown, never shrunk (assign would reallocate whenever the
   // number of unknowns creeps up).
@@ -209,9 +210,9 @@ bool ConjugateGradientIC0::factorize(const SymmetricRows& A) {
 
 // Component c of the dot product of two interleaved vectors, summed block by block.
 template <int C>
-double ConjugateGradientIC0::dot(const double* a, const double* b, int c) const {
+double ConjugateGradientIC0::dot(const double* a, const double* b, int c) {
   const int blocks = static_cast<int>(partial_.size());
-  double* part = const_cast<double*>(partial_.data());
+  double* part = partial_.data();
   each_block(blocks, [&](int k) {
     double s = 0.0;
     for (int i = block_[k]; i < block_[k + 1]; ++i)

@@ -63,7 +63,7 @@ class ConjugateGradientIC0 {
   template <int C>
   void backward(int lo, int hi, double* z) const;
   template <int C>
-  double dot(const double* a, const double* b, int c) const;
+  double dot(const double* a, const double* b, int c);
   void order_rows(const SymmetricRows& A);
   void factorize_rows(const SymmetricRows* A, int lo, int hi, bool& ok);
 
