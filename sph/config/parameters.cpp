@@ -92,6 +92,8 @@ std::vector<ParameterField> make_table() {
        kHydro, false, REAL(ppe_tolerance)},
       {"PPESOLVER", "ppe_solver", "-", "pressure solver: iccg (the book's incomplete-Cholesky CG) or amg (CG with hypre's BoomerAMG)",
        FieldKind::Text, kHydro, false, TEXT(ppe_solver)},
+      {"AMGREUSE", "amg_reuse", "steps", "with ppe_solver amg or viscous_solver amg: steps one BoomerAMG hierarchy serves before it is built again (1: every solve; sooner when the iterations grow by half)",
+       FieldKind::Integer, kHydro, false, INTEGER(amg_reuse)},
       {"VISCSOLVER", "viscous_solver", "-", "implicit viscous solver: auto (sparse Cholesky in 2D, scaled ICCG in 3D) or amg (CG with hypre's BoomerAMG)",
        FieldKind::Text, kHydro, false, TEXT(viscous_solver)},
       {"VISCFORM", "viscous_form", "-", "viscous pair term between material particles: morris (Morris et al. 1997, the book's eq. 2.29 form) or central (Monaghan 2005: conserves angular momentum, so a rigid block can turn)",
@@ -271,6 +273,7 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.noslip_beta_max >= 1, "BETAMAX", "must be at least 1");
     need(p.ppe_tolerance > 0 && p.ppe_tolerance < 1, "PPETOL", "must lie in (0, 1)");
     need(p.ppe_solver == "iccg" || p.ppe_solver == "amg", "PPESOLVER", "must be iccg or amg");
+    need(p.amg_reuse >= 1 && p.amg_reuse <= 1000000, "AMGREUSE", "must lie in [1, 1e6]");
     need(p.viscous_solver == "auto" || p.viscous_solver == "amg", "VISCSOLVER", "must be auto or amg");
     need(p.viscous_form == "morris" || p.viscous_form == "central", "VISCFORM",
          "must be morris or central");

@@ -87,6 +87,9 @@ struct Parameters {
   // Pressure solver: "iccg", the book's incomplete-Cholesky CG, or "amg", CG preconditioned by
   // hypre's BoomerAMG (iterations that do not grow with resolution; physics/pressure_solver_amg.h)
   std::string ppe_solver = "iccg";
+  // With amg: the steps one BoomerAMG hierarchy serves (1: a setup every solve); rebuilt sooner
+  // when the iterations grow by half (physics/pressure_solver_amg.h)
+  long amg_reuse = 20;
   // Implicit viscous step: "auto" (sparse Cholesky in 2D up to 2e5 unknowns, scaled ICCG
   // beyond and in 3D) or "amg" (CG with BoomerAMG, the others as fallback)
   std::string viscous_solver = "auto";

@@ -96,7 +96,12 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
 
   const SymmetricRows K{nu, outer, inner, value};
   if (amg_) {
-    const AmgStats a = amg_solver_.solve(K, b, x, tolerance, max_iterations);
+    // Embedded in one slot per particle, so that a hierarchy can serve the next steps while
+    // the free surface and the wet walls change.
+    slot_.resize(nu);
+    for (int i = 0; i < n; ++i)
+      if (row_[i] >= 0) slot_[row_[i]] = i;
+    const AmgStats a = amg_solver_.solve_embedded(K, slot_.data(), n, b, x, tolerance, max_iterations);
     st.iterations = a.iterations;
     st.residual = a.residual;
     st.converged = a.converged;

@@ -53,7 +53,13 @@ using PoissonInput = PoissonInputOf<2>;
 class PressurePoisson {
  public:
   // "iccg" (the book's, default) or "amg" (physics/pressure_solver_amg.h).
-  void set_solver(const std::string& name) { amg_ = name == "amg"; }
+  // With amg, a hierarchy serves up to `reuse` steps (physics/pressure_solver_amg.h).
+  void set_solver(const std::string& name, int reuse = 1) {
+    amg_ = name == "amg";
+    amg_solver_.set_reuse(reuse);
+  }
+  // BoomerAMG hierarchies built so far (0 with ICCG).
+  long amg_setups() const { return amg_solver_.setups(); }
   // Solves for p (warm-started from its current values).
   template <int D>
   PoissonStats solve(const PoissonInputOf<D>& in, double tolerance, int max_iterations,
@@ -69,6 +75,7 @@ class PressurePoisson {
   // The ICCG solver of the book, kept with the matrix and vectors between solves so that
   // their storage is reused.
   std::vector<int> row_;
+  std::vector<int> slot_;            // the particle of each unknown (the AMG's fixed slots)
   std::vector<char> wet_;
   std::vector<int> outer_, inner_;   // the matrix (physics/symmetric_rows.h)
   std::vector<double> value_, b_, x_;

@@ -254,8 +254,9 @@ ImplicitViscosityStats ImplicitViscousSolver<D>::step(const ViscosityInputOf<D>&
       bp[a] = bs[a].data();
       yp[a] = ys[a].data();
     }
-    AmgSolver amg;
-    const AmgStats a = amg.solve(rows_of(As), bp, yp, nrhs, tolerance, max_iterations);
+    amg_.set_reuse(in.amg_reuse);
+    const AmgStats a = amg_.solve(rows_of(As), bp, yp, nrhs, tolerance, max_iterations);
+    st.amg_setup = a.setup;
     if (a.converged) {
       for (int c = 0; c < nrhs; ++c) Eigen::Map<Eigen::VectorXd>(sol[c], nn) = d.cwiseProduct(ys[c]);
       st.iterations = a.iterations;

@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "sph/physics/conjugate_gradient_ic0.h"
+#include "sph/physics/pressure_solver_amg.h"
 #include "sph/physics/viscosity_morris.h"
 
 namespace sph::physics {
@@ -38,6 +39,7 @@ struct ImplicitViscosityStats {
   double residual = 0.0;
   bool converged = true;
   bool direct = false;      // solved by the sparse Cholesky factorisation
+  bool amg_setup = false;   // viscous_solver amg built a hierarchy for this step
 };
 
 // Keeps the matrix, the factor and the vectors between steps (no allocation once the sizes
@@ -60,6 +62,7 @@ class ImplicitViscousSolver {
   std::vector<int> row_, starts_, outer_, inner_;   // the matrix (physics/symmetric_rows.h)
   std::vector<double> value_, b_[D], sol_[D];
   ConjugateGradientIC0 cg_;
+  AmgSolver amg_;         // viscous_solver amg: its hierarchy kept for in.amg_reuse steps
   int direct_left_ = 0;   // solves still to take the factorisation directly
 };
 

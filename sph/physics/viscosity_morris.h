@@ -48,6 +48,7 @@ struct ViscosityInputOf {
   // The implicit step's solver: false the sparse Cholesky / scaled ICCG of
   // viscosity_implicit.h, true CG with hypre's BoomerAMG (`viscous_solver amg`).
   bool amg = false;
+  int amg_reuse = 1;   // steps one BoomerAMG hierarchy serves (physics/pressure_solver_amg.h)
   // `viscous_form central`: material pairs take the central (angular-momentum conserving)
   // form above; wall pairs keep the Morris form.
   bool central = false;

@@ -354,6 +354,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         ++solver_calls;
         sum.wall_corrections += rep.wall_corrections;
         sum.implicit_steps += rep.implicit_iterations > 0;
+        sum.amg_setups += rep.amg_setups;
         // (nsub > 1 implies SUBSTEP 1: a single step was checked against the bound above.)
         if (nsub > 1 && q + 1 < nsub) {
           const schemes::StepBound now = scheme->stable_step(s);
@@ -478,11 +479,11 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     std::snprintf(line, sizeof line,
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
-                  "solver iterations/step %.1f  pressure solve ms/step %.3g  implicit viscous steps %ld  wall corrections %ld  "
+                  "solver iterations/step %.1f  pressure solve ms/step %.3g  AMG setups %ld  implicit viscous steps %ld  wall corrections %ld  "
                   "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d  checkpoints %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations,
-                  1e3 * sum.mean_solver_seconds, sum.implicit_steps,
+                  1e3 * sum.mean_solver_seconds, sum.amg_setups, sum.implicit_steps,
                   sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
                   sum.warnings, sum.checkpoints);
     *log << line;

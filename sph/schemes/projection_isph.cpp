@@ -43,7 +43,7 @@ ProjectionISPHOf<D>::ProjectionISPHOf(const Parameters& p, const kernels::Kernel
       body_(p),
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing),
       gauge_force_(p.gauges.size()) {
-  poisson_.set_solver(p.ppe_solver);
+  poisson_.set_solver(p.ppe_solver, static_cast<int>(p.amg_reuse));
   if (p.mode == Mode::Bingham && p.wall_friction > 0)
     tan_delta_ = std::tan(p.wall_friction * 3.14159265358979323846 / 180.0);
 }
@@ -115,6 +115,7 @@ void ProjectionISPHOf<D>::viscous_predictor(Particles& s, double dt, StepReport&
   // drag, which the second (implicit) viscous half-step applies after the pressure solve.
   physics::ViscosityInputOf<D> vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max, !coulomb};
   vin.amg = p_.viscous_solver == "amg";
+  vin.amg_reuse = static_cast<int>(p_.amg_reuse);
   vin.central = p_.viscous_form == "central";
   vin.mirror_wall_viscosity = p_.wall_viscosity == "material";
   ustar_.resize(n);
@@ -132,6 +133,7 @@ void ProjectionISPHOf<D>::viscous_predictor(Particles& s, double dt, StepReport&
     for (int i = 0; i < n; ++i) ustar_[i] = s.is_boundary(i) ? s.v[i] : s.v[i] + g_ * (0.5 * dt);
     auto st = viscous_solver_.step(vin, 0.5 * dt, 1e-8, 5000, ustar_);
     report.implicit_iterations = st.iterations;
+    report.amg_setups += st.amg_setup;
     // The gauges feel the viscous force of the implicit velocities.
     if (!gauge_force_.empty()) {
       std::vector<V> saved = s.v;
@@ -190,7 +192,9 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   physics::PoissonInputOf<D> pin{s, pairs_, rho_eff_, s.free_surface, div_, p_.ppe_alpha,
                                  rho0, g_, dt, h_};
   const auto solve_start = std::chrono::steady_clock::now();
+  const long setups_before = poisson_.amg_setups();
   physics::PoissonStats ps = poisson_.solve(pin, p_.ppe_tolerance, max_it, s.p);
+  report.amg_setups += static_cast<int>(poisson_.amg_setups() - setups_before);
   report.solver_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count();
   report.solver_iterations = ps.iterations;
@@ -228,11 +232,14 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
     physics::ViscosityInputOf<D> vin{s, pairs_, rho_eff_, mu_, h_, dx_, p_.noslip_beta_max,
                                      !coulomb, coulomb ? &drag_ : nullptr};
     vin.amg = p_.viscous_solver == "amg";
+    vin.amg_reuse = static_cast<int>(p_.amg_reuse);
+  vin.amg_reuse = static_cast<int>(p_.amg_reuse);
     vin.central = p_.viscous_form == "central";
     vin.mirror_wall_viscosity = p_.wall_viscosity == "material";
     for (int i = 0; i < n; ++i)
       if (!s.is_boundary(i)) vnew[i] += g_ * (0.5 * dt);
     auto st = viscous_solver_.step(vin, 0.5 * dt, 1e-8, 5000, vnew);
+    report.amg_setups += st.amg_setup;
     if (coulomb && !gauge_force_.empty())
       physics::add_wall_drag_gauge_force(drag_, vnew, gauge_force_);
     report.implicit_iterations = std::max(report.implicit_iterations, st.iterations);

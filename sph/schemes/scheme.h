@@ -17,6 +17,7 @@ struct StepReport {
   double solver_residual = 0.0;  // relative residual of the last solve
   double solver_seconds = 0.0;   // wall time of the pressure solve (assembly, setup, iterations)
   int implicit_iterations = 0;   // implicit viscous solve, when used
+  int amg_setups = 0;            // BoomerAMG hierarchies built (physics/pressure_solver_amg.h)
   int free_surface = 0;          // particles with the Dirichlet condition
   int wall_corrections = 0;      // particles put back by the wall guard
   int plastic = 0;               // particles on the yield surface (EP modes)

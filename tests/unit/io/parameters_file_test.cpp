@@ -67,6 +67,7 @@ sph::Parameters distinct(sph::Mode mode) {
   p.stress_divergence = "corrected";
   p.ppe_solver = "amg";
   p.viscous_solver = "amg";
+  p.amg_reuse = 7;
   p.viscous_form = "central";
   p.wall_viscosity = "material";
   p.sound_speed = 31.25;
