@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <iomanip>
 #include <limits>
 #include <map>
@@ -10,79 +9,17 @@
 
 #include "sph/io/atomic_file.h"
 #include "sph/io/records.h"
+#include "sph/particles/fields.h"
 
 namespace sph::io {
 
 namespace {
 
-// One column: its name and how to get / set it on particle i.
+// The state file's columns of a mode in D dimensions (particles/fields.h): 3D adds z, vz, nz
+// and z0 after their y siblings.
 template <int D>
-struct Column {
-  std::string name;
-  std::function<double(const ParticleSetOf<D>&, int)> get;
-  std::function<void(ParticleSetOf<D>&, int, double)> set;
-};
-
-// The columns of a mode in D dimensions; 3D adds z, vz, nz and z0 after their y siblings.
-template <int D>
-std::vector<Column<D>> columns_for(Mode mode) {
-  using PS = ParticleSetOf<D>;
-  std::vector<Column<D>> c;
-  auto add = [&](const char* name, auto get, auto set) { c.push_back({name, get, set}); };
-#define INT_COL(nm, f) add(nm, [](const PS& s, int i) { return double(s.f[i]); }, \
-                           [](PS& s, int i, double v) { s.f[i] = int(std::lround(v)); })
-#define DBL_COL(nm, f) add(nm, [](const PS& s, int i) { return s.f; }, \
-                           [](PS& s, int i, double v) { s.f = v; })
-  INT_COL("id", id);
-  INT_COL("pmat", pmat);
-  INT_COL("pnbf", pnbf);
-  INT_COL("layer", layer);
-  INT_COL("gauge", gauge);
-  DBL_COL("x", x[i].x);
-  DBL_COL("y", x[i].y);
-  if constexpr (D == 3) DBL_COL("z", x[i].z);
-  DBL_COL("vx", v[i].x);
-  DBL_COL("vy", v[i].y);
-  if constexpr (D == 3) DBL_COL("vz", v[i].z);
-  DBL_COL("nx", normal[i].x);
-  DBL_COL("ny", normal[i].y);
-  if constexpr (D == 3) DBL_COL("nz", normal[i].z);
-  DBL_COL("x0", x0[i].x);
-  DBL_COL("y0", x0[i].y);
-  if constexpr (D == 3) DBL_COL("z0", x0[i].z);
-  DBL_COL("m", m[i]);
-  DBL_COL("rho", rho[i]);
-  if (mode_has_pressure(mode)) {
-    DBL_COL("p", p[i]);
-    add("free", [](const PS& s, int i) { return double(s.free_surface[i]); },
-        [](PS& s, int i, double v) { s.free_surface[i] = v != 0.0; });
-  }
-  if (mode_has_stress(mode)) {
-    DBL_COL("sxx", stress.sxx[i]);
-    DBL_COL("syy", stress.syy[i]);
-    DBL_COL("szz", stress.szz[i]);
-    DBL_COL("sxy", stress.sxy[i]);
-    if constexpr (D == 3) {
-      DBL_COL("sxz", stress.sxz[i]);
-      DBL_COL("syz", stress.syz[i]);
-    }
-    DBL_COL("exx", stress.exx[i]);
-    DBL_COL("eyy", stress.eyy[i]);
-    if constexpr (D == 3) DBL_COL("ezz", stress.ezz[i]);
-    DBL_COL("exy", stress.exy[i]);
-    if constexpr (D == 3) {
-      DBL_COL("exz", stress.exz[i]);
-      DBL_COL("eyz", stress.eyz[i]);
-    }
-    DBL_COL("epsp", stress.plastic_strain[i]);
-    if (mode == Mode::CamClay) {
-      DBL_COL("pc", stress.pc[i]);
-      DBL_COL("e", stress.void_ratio[i]);
-    }
-  }
-#undef INT_COL
-#undef DBL_COL
-  return c;
+std::vector<const FieldColumn<D>*> columns_for(Mode mode) {
+  return columns_of<D>(mode, kStateFile);
 }
 
 }  // namespace
@@ -110,12 +47,12 @@ void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
   const bool with_a = static_cast<int>(s.a.size()) == s.size() && s.size() > 0;
   const char* acc_names[] = {"ax", "ay", "az"};
   os << "# columns:";
-  for (const auto& c : cols) os << ' ' << c.name;
+  for (const auto* c : cols) os << ' ' << c->name;
   if (with_a)
     for (int d = 0; d < D; ++d) os << ' ' << acc_names[d];
   os << "\n";
   for (int i = 0; i < s.size(); ++i) {
-    for (std::size_t k = 0; k < cols.size(); ++k) os << (k ? " " : "") << cols[k].get(s, i);
+    for (std::size_t k = 0; k < cols.size(); ++k) os << (k ? " " : "") << cols[k]->get(s, i);
     if (with_a)
       for (int d = 0; d < D; ++d) os << ' ' << s.a[i][d];
     os << "\n";
@@ -176,11 +113,12 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
   auto cols = columns_for<D>(mode);
   if (D == 2 && where.count("z"))
     throw InputError({path, 0, "z"}, "a 3D state file (it has a z column), but 2.dat says NDIM 2");
-  for (const Column<D>& c : cols)
-    if (!where.count(c.name))
-      throw InputError({path, 0, c.name},
-                       c.name == "z" ? std::string("column missing: a 2D state file, but 2.dat says NDIM 3")
-                                     : std::string("column missing (needed for this mode)"));
+  for (const FieldColumn<D>* c : cols)
+    if (!where.count(c->name))
+      throw InputError({path, 0, c->name},
+                       std::string(c->name) == "z"
+                           ? std::string("column missing: a 2D state file, but 2.dat says NDIM 3")
+                           : std::string("column missing (needed for this mode)"));
   const char* acc_names[] = {"ax", "ay", "az"};
   bool with_a = true;
   for (int d = 0; d < D; ++d) with_a = with_a && where.count(acc_names[d]);
@@ -190,7 +128,7 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
     if (r.tokens.size() != names.size())
       file.fail(r, "", "expected " + std::to_string(names.size()) + " fields, found " +
                            std::to_string(r.tokens.size()));
-    for (const Column<D>& c : cols) c.set(s, i, file.number(r, where[c.name], c.name));
+    for (const FieldColumn<D>* c : cols) c->set(s, i, file.number(r, where[c->name], c->name));
     if (with_a)
       for (int d = 0; d < D; ++d) s.a[i][d] = file.number(r, where[acc_names[d]], acc_names[d]);
     if (!allow_fewer && s.id[i] != i + 1) file.fail(r, "id", "ids must run 1, 2, ... in order");

@@ -1,5 +1,6 @@
 #include "sph/output/vtk_file.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -8,6 +9,7 @@
 #include <stdexcept>
 
 #include "sph/io/atomic_file.h"
+#include "sph/particles/fields.h"
 
 namespace sph::output {
 
@@ -117,12 +119,6 @@ Bytes triples(const std::vector<Vec<D>>& a) {
   return b;
 }
 
-Bytes ints(const std::vector<int>& a) {
-  Bytes b(4 * a.size());
-  for (int v : a) b.i32(v);
-  return b;
-}
-
 std::string join(const std::string& dir, const std::string& name) {
   return dir.empty() ? name : dir + "/" + name;
 }
@@ -168,35 +164,29 @@ void VtkSeries::write_frame(const ParticleSetOf<D>& s, long step, double time) {
   os << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n";
 
   os << "      <PointData Scalars=\"rho\" Vectors=\"velocity\">\n";
-  data_array(os, "Int32", "id", 1, ints(s.id));
-  data_array(os, "Int32", "pmat", 1, ints(s.pmat));
   data_array(os, "Float64", "velocity", 3, triples<D>(s.v));
-  data_array(os, "Float64", "rho", 1, scalars(n, [&](int i) { return s.rho[i]; }));
-  if (hydro) {
-    data_array(os, "Float64", "p", 1, scalars(n, [&](int i) { return s.p[i]; }));
-    Bytes f(n);
-    for (int i = 0; i < n; ++i) f.u8(s.free_surface[i] ? 1 : 0);
-    data_array(os, "UInt8", "free", 1, f);
-  }
-  if (stressed) {
-    const StressFields& st = s.stress;
-    if (!hydro)
-      data_array(os, "Float64", "p", 1, scalars(n, [&](int i) {
-                   return -(st.sxx[i] + st.syy[i] + st.szz[i]) / 3.0;
-                 }));
-    data_array(os, "Float64", "sxx", 1, scalars(n, [&](int i) { return st.sxx[i]; }));
-    data_array(os, "Float64", "syy", 1, scalars(n, [&](int i) { return st.syy[i]; }));
-    data_array(os, "Float64", "szz", 1, scalars(n, [&](int i) { return st.szz[i]; }));
-    data_array(os, "Float64", "sxy", 1, scalars(n, [&](int i) { return st.sxy[i]; }));
-    if constexpr (D == 3) {
-      data_array(os, "Float64", "sxz", 1, scalars(n, [&](int i) { return st.sxz[i]; }));
-      data_array(os, "Float64", "syz", 1, scalars(n, [&](int i) { return st.syz[i]; }));
+  // The scalar point data are the registry's VTK columns of the mode (particles/fields.h):
+  // id, pmat, p (the pressure, or the mean stress of a solid), rho, the free-surface flag,
+  // the stress and the plastic strain, the excess pore pressure.
+  for (const FieldColumn<D>* c : columns_of<D>(mode_, kVtkFile)) {
+    switch (c->kind) {
+      case ValueKind::Integer: {
+        Bytes b(4 * static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) b.i32(static_cast<std::int32_t>(std::lround(c->get(s, i))));
+        data_array(os, "Int32", c->name, 1, b);
+        break;
+      }
+      case ValueKind::Flag: {
+        Bytes b(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) b.u8(c->get(s, i) != 0.0 ? 1 : 0);
+        data_array(os, "UInt8", c->name, 1, b);
+        break;
+      }
+      case ValueKind::Real:
+        data_array(os, "Float64", c->name, 1, scalars(n, [&](int i) { return c->get(s, i); }));
+        break;
     }
-    data_array(os, "Float64", "epsp", 1,
-               scalars(n, [&](int i) { return st.plastic_strain[i]; }));
   }
-  if (!s.pex.empty())
-    data_array(os, "Float64", "pex", 1, scalars(n, [&](int i) { return s.pex[i]; }));
   os << "      </PointData>\n";
 
   os << "      <Points>\n";
