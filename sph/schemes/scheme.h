@@ -8,6 +8,7 @@
 
 #include "sph/core/vec.h"
 #include "sph/particles/particle_set.h"
+#include "sph/terms/term.h"
 
 namespace sph::schemes {
 
@@ -31,8 +32,8 @@ struct StepBound {
   const char* limit = "none";
 };
 
-// A number as the term lists print it (shortest form of operator<<: 0.1, 5.84e+06).
-std::string term_number(double v);
+// A number as the term lists print it (terms/term.h).
+using terms::term_number;
 
 template <int D>
 class SchemeOf {

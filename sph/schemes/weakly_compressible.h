@@ -13,17 +13,17 @@
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}
 // The step is bounded by the sound speed c0 (0.4 h / (c0 + |v|), eq. 2.108); the run loop
 // sub-steps when the scene's DT is larger. There is no pressure solve and no stress field.
+// The scheme is the integrator above; the rates are its list of terms (terms/term.h,
+// terms/weakly_compressible_terms.cpp), evaluated stage by stage.
 #include <vector>
 
 #include "sph/config/parameters.h"
 #include "sph/kernels/kernels.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
-#include "sph/physics/artificial_viscosity_monaghan.h"
-#include "sph/physics/density_diffusion_molteni2009.h"
-#include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
+#include "sph/terms/term.h"
 
 namespace sph::schemes {
 
@@ -44,28 +44,27 @@ class WeaklyCompressibleOf : public SchemeOf<D> {
   void prepare_output(Particles& s) override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
-  double sound_speed() const { return eos_.c0; }
+  double sound_speed() const { return fluid_.eos.c0; }
 
  private:
   void build_pairs(const Particles& s);
-  // The density rate of the present configuration and velocities (continuity + diffusion).
-  void density_rate(const Particles& s);
-  // Pressure (6.2), wall state and accelerations of the present configuration.
+  // The density rate of the present configuration and velocities: the density-rate terms.
+  void density_rate(Particles& s);
+  // The state terms (pressure 6.2, the walls' state), then the force terms, then g.
   void accelerations(Particles& s);
 
   Parameters p_;
   kernels::Kernel<D> kernel_;
-  double h_, dx_;
-  V g_;                        // the body force of the current step (body_ at its time)
   physics::BodyForceOf<D> body_;
-  physics::TaitEOS eos_;
-  physics::DensityDiffusionOf<D> diffusion_;
-  physics::MonaghanViscosity av_;
+  // The water every term reads (its g the body force at the time of the evaluation), and the
+  // terms in their order (terms/weakly_compressible_terms.cpp).
+  terms::FluidOf<D> fluid_;
+  terms::TermListOf<D> terms_;
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
   std::vector<char> active_, wall_;
   std::vector<V> acc_;
-  std::vector<double> drho_, mu_, c_;
+  std::vector<double> drho_;
   std::vector<V> gauge_force_;
   double max_acc_ = 0.0;
 };

@@ -4,7 +4,7 @@
 # include that points up, or a folder that is not in the list.
 set -eu
 S=$2
-LAYERS="core kernels config particles neighbors geometry physics schemes io output model run analysis plot"
+LAYERS="core kernels config particles neighbors geometry physics terms schemes io output model run analysis plot"
 rank() { i=0; for l in $LAYERS; do [ "$l" = "$1" ] && { echo $i; return; }; i=$((i + 1)); done; echo -1; }
 bad=0
 for dir in "$S"/sph/*/; do

@@ -1,8 +1,8 @@
-#include "sph/schemes/scheme.h"
+#include "sph/terms/term.h"
 
 #include <sstream>
 
-namespace sph::schemes {
+namespace sph::terms {
 
 std::string term_number(double v) {
   std::ostringstream os;
@@ -10,4 +10,4 @@ std::string term_number(double v) {
   return os.str();
 }
 
-}  // namespace sph::schemes
+}  // namespace sph::terms

@@ -1,0 +1,83 @@
+#pragma once
+// A term is one equation of the book evaluated over the particles: it owns its parameters,
+// says what it reads and writes, and adds its part to the rates of the step. A scheme is an
+// integrator (how the rates advance the state, and in what order the stages are taken) plus
+// an ordered list of terms; `dlsph` prints that list at start (run/run). A new term is one
+// file here plus one registration line in the scheme's term list (e.g.
+// weakly_compressible_terms.cpp) plus its parameter rows (config/parameters.cpp).
+//
+// The physics of each term is a plain function over arrays in physics/ (the unit tests call
+// those directly); the term is the unit a scheme composes.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sph/core/vec.h"
+#include "sph/neighbors/pair_list.h"
+#include "sph/particles/particle_set.h"
+#include "sph/physics/equation_of_state_tait.h"
+
+namespace sph::terms {
+
+// A number as the term lists print it (shortest form of operator<<: 0.1, 5.84e+06).
+std::string term_number(double v);
+
+// The fluid every term of a fluid scheme reads: its equation of state (rho0; c0 once the
+// scheme has resolved it from the column; gamma), viscosity and resolution, and the body
+// force of the present evaluation. Owned by the scheme; terms hold a reference.
+template <int D>
+struct FluidOf {
+  physics::TaitEOS eos;
+  double viscosity = 0.0;   // dynamic [Pa s]
+  double h = 0.0;           // smoothing length [m]
+  double dx = 0.0;          // initial spacing [m]
+  Vec<D> g{};               // body force [m/s2]
+};
+
+// When in an evaluation of the rates a term runs: the density rate of the present
+// configuration, then the state that follows from the density (pressures, the walls' state),
+// then the forces.
+enum class Stage { DensityRate, State, Force };
+
+// What one evaluation reads and writes.
+template <int D>
+struct RatesOf {
+  ParticleSetOf<D>& s;
+  const neighbors::PairListOf<Vec<D>>& pairs;
+  const std::vector<char>& active;   // the particles the rates move (the material)
+  std::vector<double>& drho;         // density rate [kg/m3/s]
+  std::vector<Vec<D>>& acc;          // acceleration [m/s2], without the body force
+  std::vector<Vec<D>>* gauges;       // force on each gauge [N/m in 2D, N in 3D], or null
+};
+
+template <int D>
+class TermOf {
+ public:
+  virtual ~TermOf() = default;
+  virtual Stage stage() const = 0;
+  // The line `dlsph` prints for the term: the equation and its source.
+  virtual std::string describe() const = 0;
+  // The fields it reads and writes, by the names of particles/fields.h (drho and acc are the
+  // scheme's rates).
+  virtual std::string reads() const = 0;
+  virtual std::string writes() const = 0;
+  virtual void apply(RatesOf<D>& r) = 0;
+};
+
+template <int D>
+using TermListOf = std::vector<std::unique_ptr<TermOf<D>>>;
+
+// "describe  [reads -> writes]", the line of the term list.
+template <int D>
+std::string term_line(const TermOf<D>& t) {
+  return t.describe() + "  [" + t.reads() + " -> " + t.writes() + "]";
+}
+
+// Runs the terms of one stage, in their order.
+template <int D>
+void apply_stage(const TermListOf<D>& terms, Stage stage, RatesOf<D>& r) {
+  for (const auto& t : terms)
+    if (t->stage() == stage) t->apply(r);
+}
+
+}  // namespace sph::terms
