@@ -43,15 +43,7 @@ SolidExplicitOf<D>::SolidExplicitOf(const Parameters& p, const kernels::Kernel<D
       verlet_(kernels::support_of(kernel), 0.5 * p.spacing) {
   if (!is_elastoplastic(p.mode)) throw std::logic_error("solid scheme needs an EP mode");
   try {
-    if (p.mode == Mode::CamClay) {
-      cc_ = physics::make_cam_clay(p.mcc_lambda, p.mcc_kappa, p.mcc_M, p.poisson);
-      cc_.p_min = std::max(1.0, 1e-6 * p.mcc_p0);
-    } else {
-      elastic_ = physics::elastic_moduli(p.young, p.poisson);
-    }
-    if (p.mode == Mode::DruckerPrager)
-      dp_ = physics::make_drucker_prager(p.young, p.poisson, p.friction_angle, p.cohesion,
-                                         p.dilatancy_angle, p.tension_cutoff);
+    law_ = terms::make_constitutive_law<D>(p);
   } catch (const std::invalid_argument& e) {
     throw InputError({"2.dat", 0, "material"}, e.what());
   }
@@ -70,22 +62,7 @@ std::vector<std::string> SolidExplicitOf<D>::terms() const {
   t.push_back(cont[std::clamp<long>(p_.continuity, 1, 3)]);
   t.push_back(std::string("velocity gradient, strain rate and spin (2.96-2.98, corrected)") +
               (p_.gradient_correction ? ", kernel-gradient correction everywhere" : ""));
-  switch (p_.mode) {
-    case Mode::Elastic:
-      t.push_back("Jaumann rate (2.92-2.101) + linear elasticity (2.65-2.70), E " + term_number(p_.young) +
-                  " Pa, nu " + term_number(p_.poisson));
-      break;
-    case Mode::DruckerPrager:
-      t.push_back("Jaumann rate + Drucker-Prager (2.86-2.91), phi " + term_number(p_.friction_angle) +
-                  " deg, c " + term_number(p_.cohesion) + " Pa, psi " + term_number(p_.dilatancy_angle) +
-                  " deg, tension cut-off " + term_number(dp_.tension_cutoff) + " Pa");
-      break;
-    default:
-      t.push_back("Jaumann rate + Modified Cam-Clay (4.5.1), lambda " + term_number(p_.mcc_lambda) +
-                  ", kappa " + term_number(p_.mcc_kappa) + ", M " + term_number(p_.mcc_M) + ", e0 " +
-                  term_number(p_.mcc_e0));
-      break;
-  }
+  t.push_back(law_->describe());
   t.push_back(p_.stress_divergence == "corrected"
                   ? "stress divergence (2.59), kernel-gradient corrected (Bonet and Lok 1999)"
                   : "stress divergence, symmetric form (2.59)");
@@ -162,24 +139,7 @@ void SolidExplicitOf<D>::prepare(Particles& s, double time) {
 
 template <int D>
 void SolidExplicitOf<D>::update_wave_speed(const Particles& s) {
-  const int n = s.size();
-  c_.assign(n, 0.0);
-  double cmax = 0.0;
-  if (p_.mode != Mode::CamClay) {
-    const double c = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / p_.density);
-    for (int i = 0; i < n; ++i) c_[i] = c;
-    cmax = c;
-  } else {
-    for (int i = 0; i < n; ++i) {
-      const Stress st = physics::stress_at<D>(s.stress, i);
-      const double K = physics::cam_clay_bulk_modulus(cc_, physics::pressure(st),
-                                                      s.stress.void_ratio[i]);
-      const physics::ElasticModuli el = physics::elastic_moduli_from_bulk(K, cc_.poisson);
-      c_[i] = std::sqrt((el.K + 4.0 * el.G / 3.0) / rho_eff_[i]);
-      cmax = std::max(cmax, c_[i]);
-    }
-  }
-  c_max_ = cmax;
+  c_max_ = law_->wave_speed(s, rho_eff_, c_);
 }
 
 template <int D>
@@ -234,57 +194,9 @@ void SolidExplicitOf<D>::update_stress(Particles& s, double dt, StepReport& repo
     physics::velocity_gradient(pairs_, s.m, rho_eff_, v_seen_, flags, C_, L_);
   else
     physics::velocity_gradient(pairs_, s.m, rho_eff_, v_seen_, flags, L_);
-  StressFields& st = s.stress;
-  const int n = s.size();
-  int plastic = 0;
-  const Mode mode = p_.mode;
-#pragma omp parallel for schedule(static) reduction(+ : plastic) if (run_parallel(n))
-  for (int i = 0; i < n; ++i) {
-    if (extrapolated_[i]) continue;  // set from the material below
-    const Stress s0 = physics::stress_at<D>(st, i);
-    const physics::VelocityGradientOf<D>& L = L_[i];
-    Stress s1;
-    double dplastic = 0.0;
-    bool yielded = false;
-    if (mode == Mode::Elastic) {
-      s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const Stress& a, const Strain& de) {
-                                   return physics::linear_elastic_update(elastic_, a, de);
-                                 });
-    } else if (mode == Mode::DruckerPrager) {
-      s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const Stress& a, const Strain& de) {
-                                   const physics::DPResultOf<Stress> r =
-                                       physics::drucker_prager_update(dp_, a, de);
-                                   dplastic = r.plastic_shear;
-                                   yielded = r.kind != physics::DPReturn::Elastic;
-                                   return r.stress;
-                                 });
-    } else {
-      physics::CamClayStateOf<Stress> cs;
-      cs.pc = st.pc[i];
-      cs.e = st.void_ratio[i];
-      s1 = physics::jaumann_step(s0, L, dt, rotation_,
-                                 [&](const Stress& a, const Strain& de) {
-                                   physics::CamClayStateOf<Stress> in = cs;
-                                   in.stress = a;
-                                   const physics::CamClayResultOf<Stress> r =
-                                       physics::modified_cam_clay_update(cc_, in, de);
-                                   cs = r.state;
-                                   dplastic = r.plastic_shear;
-                                   yielded = r.plastic;
-                                   return r.state.stress;
-                                 });
-      st.pc[i] = cs.pc;
-      st.void_ratio[i] = cs.e;
-    }
-    if (!physics::finite(s1)) s1 = s0;   // never reached by the laws; keeps NaN out regardless
-    physics::store_stress(st, i, s1);
-    physics::add_strain(st, i, physics::strain_rate(L) * dt);
-    st.plastic_strain[i] += dplastic;
-    plastic += yielded;
-  }
-  report.plastic = plastic;
+  // The law's update over the whole phase (terms/constitutive_law.h); the walls whose stress
+  // is extrapolated are set from the material below.
+  report.plastic = law_->update(s.stress, L_, extrapolated_, dt, rotation_);
   if (extrapolate_) physics::extrapolate_wall_stress(s, pairs_, rho_eff_, g_, extrapolated_);
 }
 
@@ -370,7 +282,7 @@ void SolidExplicitOf<D>::advance(Particles& s, double dt, long step, double time
   update_density(s, dt);
   update_correction(s);
   update_stress(s, dt, report);
-  if (p_.mode == Mode::CamClay) update_wave_speed(s);
+  if (law_->wave_speed_varies()) update_wave_speed(s);
   acceleration(s);
   // Second kick (2.123).
   for (int i = 0; i < n; ++i) {

@@ -9,8 +9,9 @@
 //   a^{n+1}   = stress divergence (2.59) + Monaghan viscosity (2.60-2.64)
 //               + Monaghan (2000) artificial stress (when ASTRESS > 0) + g
 //   v^{n+1}   = v^{n+1/2} + dt/2 a^{n+1}                           (2.123)
-// The laws are the pointwise ones of sph/physics (linear_elastic, drucker_prager,
-// modified_cam_clay); the law is chosen once per step, never per particle. Boundary particles
+// The laws are units over the pointwise updates of sph/physics (terms/constitutive_law.h:
+// linear_elastic_law, drucker_prager_law, cam_clay_law): chosen once for the run, each updates
+// the whole phase in one loop of its own, with no per-particle dispatch. Boundary particles
 // follow sph/physics/solid_boundary.h; walls at rest take their stress from the material
 // (sph/physics/wall_stress_extrapolation.h). No pressure field and no pressure solve exist here.
 // One code for D = 2 (plane strain, the book's) and D = 3 (the full stress tensor, z vertical).
@@ -23,13 +24,11 @@
 #include "sph/neighbors/verlet_list.h"
 #include "sph/physics/artificial_stress_monaghan2000.h"
 #include "sph/physics/artificial_viscosity_monaghan.h"
-#include "sph/physics/drucker_prager.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/kernel_correction.h"
-#include "sph/physics/linear_elastic.h"
-#include "sph/physics/modified_cam_clay.h"
 #include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
+#include "sph/terms/constitutive_law.h"
 
 namespace sph::schemes {
 
@@ -65,9 +64,7 @@ class SolidExplicitOf : public SchemeOf<D> {
   double h_, dx_;
   V g_;                        // the body force of the current step (body_ at its time)
   physics::BodyForceOf<D> body_;
-  physics::ElasticModuli elastic_;
-  physics::DruckerPrager dp_;
-  physics::CamClay cc_;
+  std::unique_ptr<terms::ConstitutiveLawOf<D>> law_;   // chosen once (terms/constitutive_law.h)
   physics::MonaghanViscosity av_;
   physics::ArtificialStress as_;
   physics::RotationScheme rotation_ = physics::RotationScheme::Strang;

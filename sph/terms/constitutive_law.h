@@ -1,0 +1,53 @@
+#pragma once
+// A constitutive law as a unit: chosen once for a run, it updates the stress of the whole
+// solid phase in one call (one loop, no per-particle dispatch) and gives the elastic wave
+// speed the time step and the artificial viscosity read. Each law is one file
+// (linear_elastic_law, drucker_prager_law, cam_clay_law) over the pointwise update of
+// physics/; make_constitutive_law is the registration list (one line per law).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sph/config/parameters.h"
+#include "sph/particles/particle_set.h"
+#include "sph/physics/jaumann_rate.h"
+#include "sph/physics/stress_fields.h"
+#include "sph/physics/velocity_gradient.h"
+
+namespace sph::terms {
+
+template <int D>
+class ConstitutiveLawOf {
+ public:
+  virtual ~ConstitutiveLawOf() = default;
+  // The line `dlsph` prints: the Jaumann rate, the law and its constants.
+  virtual std::string describe() const = 0;
+  // sigma^{n+1} of every particle i with !skip[i]: the Jaumann step (2.92-2.101) of the law
+  // over dt from the velocity gradient L[i], the total strain and the plastic strain (and the
+  // law's state variables) updated; returns how many particles are on the yield surface.
+  virtual int update(StressFields& st, const std::vector<physics::VelocityGradientOf<D>>& L,
+                     const std::vector<char>& skip, double dt,
+                     physics::RotationScheme rotation) const = 0;
+  // The P-wave speed sqrt((K + 4G/3) / rho) of each particle into c; returns the largest.
+  virtual double wave_speed(const ParticleSetOf<D>& s, const std::vector<double>& rho,
+                            std::vector<double>& c) const = 0;
+  // True when the wave speed follows the state (and is taken again each step).
+  virtual bool wave_speed_varies() const { return false; }
+};
+
+// The law of an elasto-plastic mode (EP = 1, 2, 3) with the constants of p. Throws
+// std::invalid_argument when they do not make a valid law.
+template <int D>
+std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p);
+
+// The loop every law shares: for each particle not skipped, the Jaumann step with the law's
+// pointwise update law(i, rotated stress, strain increment, plastic_shear, yielded) -> stress,
+// then the strains. Instantiated by each law with its own update, so the loop has no dispatch.
+template <int D, class Update>
+int jaumann_update_all(StressFields& st, const std::vector<physics::VelocityGradientOf<D>>& L,
+                       const std::vector<char>& skip, double dt, physics::RotationScheme rotation,
+                       Update&& law);
+
+}  // namespace sph::terms
+
+#include "sph/terms/constitutive_law_loop.h"
