@@ -16,6 +16,7 @@
 #include "sph/physics/velocity_gradient.h"
 #include "sph/physics/wall_stress_extrapolation.h"
 #include "sph/schemes/time_step_bound.h"
+#include "sph/terms/solid_terms.h"
 
 namespace sph::schemes {
 
@@ -49,8 +50,8 @@ SolidExplicitOf<D>::SolidExplicitOf(const Parameters& p, const kernels::Kernel<D
   }
   corrected_divergence_ = p.stress_divergence == "corrected";
   av_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
-  as_.epsilon = p.artificial_stress;
-  as_.W_dp = std::visit([&](const auto& k) { return k.W(p.spacing); }, kernel_);
+  const double w_dx = std::visit([&](const auto& k) { return k.W(p.spacing); }, kernel_);
+  terms_ = terms::solid_terms<D>(p, w_dx, &C_);
   gauge_force_.assign(p.gauges.size(), V{});
 }
 
@@ -63,13 +64,7 @@ std::vector<std::string> SolidExplicitOf<D>::terms() const {
   t.push_back(std::string("velocity gradient, strain rate and spin (2.96-2.98, corrected)") +
               (p_.gradient_correction ? ", kernel-gradient correction everywhere" : ""));
   t.push_back(law_->describe());
-  t.push_back(p_.stress_divergence == "corrected"
-                  ? "stress divergence (2.59), kernel-gradient corrected (Bonet and Lok 1999)"
-                  : "stress divergence, symmetric form (2.59)");
-  t.push_back("Monaghan artificial viscosity a " + term_number(av_.a) + " b " + term_number(av_.b) + " k " +
-              term_number(av_.k) + " (2.60-2.64)");
-  if (as_.epsilon > 0)
-    t.push_back("artificial stress epsilon " + term_number(as_.epsilon) + ", n 4 (Monaghan 2000)");
+  for (const auto& term : terms_) t.push_back(terms::term_line(*term));
   t.push_back(p_.wall_stress == "extrapolated"
                   ? "boundary: prescribed velocity per pnbf; walls at rest: stress extrapolated from the material (Adami 2012 / Bui 2021)"
               : p_.wall_stress == "integrated"
@@ -205,16 +200,9 @@ void SolidExplicitOf<D>::acceleration(Particles& s) {
   const int n = s.size();
   acc_.assign(n, V{});
   const bool corrected = corrected_divergence_;
-  if (corrected) {
-    physics::add_stress_divergence_corrected(pairs_, s.m, rho_eff_, s.stress, C_, active_, P_,
-                                             acc_);
-  } else {
-    physics::add_stress_divergence(pairs_, s.m, rho_eff_, s.stress, active_, acc_);
-  }
-  if (av_.a > 0 || av_.b > 0)
-    physics::add_monaghan_viscosity(av_, pairs_, s.m, rho_eff_, v_seen_, c_, active_, acc_);
-  if (as_.epsilon > 0)
-    physics::add_artificial_stress(as_, pairs_, s.m, rho_eff_, s.stress, active_, R_, acc_);
+  // The force terms (terms/solid_terms.cpp) over the densities and velocities the pairs see.
+  terms::RatesOf<D> r{s, pairs_, active_, rho_eff_, v_seen_, c_, drho_, acc_, nullptr};
+  terms::apply_stage(terms_, terms::Stage::Force, r);
   double amax = 0.0;
   for (int i = 0; i < n; ++i) {
     if (!active_[i]) continue;

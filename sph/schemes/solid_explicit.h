@@ -22,13 +22,13 @@
 #include "sph/config/parameters.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
-#include "sph/physics/artificial_stress_monaghan2000.h"
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/kernel_correction.h"
 #include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
 #include "sph/terms/constitutive_law.h"
+#include "sph/terms/term.h"
 
 namespace sph::schemes {
 
@@ -65,8 +65,8 @@ class SolidExplicitOf : public SchemeOf<D> {
   V g_;                        // the body force of the current step (body_ at its time)
   physics::BodyForceOf<D> body_;
   std::unique_ptr<terms::ConstitutiveLawOf<D>> law_;   // chosen once (terms/constitutive_law.h)
-  physics::MonaghanViscosity av_;
-  physics::ArtificialStress as_;
+  physics::MonaghanViscosity av_;   // for the gauges' share of the artificial viscosity
+  terms::TermListOf<D> terms_;      // the force terms, in order (terms/solid_terms.cpp)
   physics::RotationScheme rotation_ = physics::RotationScheme::Strang;
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
@@ -76,11 +76,10 @@ class SolidExplicitOf : public SchemeOf<D> {
   std::vector<V> v_prescribed_, v_seen_, acc_, xn_;
   std::vector<double> rho_eff_, drho_, c_, rho_sum_;
   std::vector<physics::VelocityGradientOf<D>> L_;
-  std::vector<physics::ArtificialStressTerm<D>> R_;
   // stress_divergence corrected: the kernel correction of every particle, computed once a step
-  // (update_correction) for the divergence and the velocity gradient, and sigma C / rho^2.
+  // (update_correction) for the divergence term and the velocity gradient.
   bool corrected_divergence_ = false;
-  std::vector<physics::CorrectionMatrix<D>> C_, P_;
+  std::vector<physics::CorrectionMatrix<D>> C_;
   std::vector<V> gauge_force_;
   double c_max_ = 0.0;
   double max_acc_ = 0.0;

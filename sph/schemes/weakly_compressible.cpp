@@ -62,6 +62,7 @@ void WeaklyCompressibleOf<D>::prepare(Particles& s, double time) {
   wall_.assign(n, 0);
   for (int i = 0; i < n; ++i) active_[i] = !s.is_boundary(i);
   for (int i = 0; i < n; ++i) wall_[i] = s.is_boundary(i);
+  c_.assign(n, fluid_.eos.c0);
   verlet_.invalidate();
   build_pairs(s);
   accelerations(s);
@@ -84,7 +85,7 @@ StepBound WeaklyCompressibleOf<D>::stable_step(const Particles& s) const {
 template <int D>
 
 void WeaklyCompressibleOf<D>::density_rate(Particles& s) {
-  terms::RatesOf<D> r{s, pairs_, active_, drho_, acc_, nullptr};
+  terms::RatesOf<D> r{s, pairs_, active_, s.rho, s.v, c_, drho_, acc_, nullptr};
   terms::apply_stage(terms_, terms::Stage::DensityRate, r);
 }
 template <int D>
@@ -93,7 +94,7 @@ void WeaklyCompressibleOf<D>::accelerations(Particles& s) {
   const int n = s.size();
   for (auto& f : gauge_force_) f = V{};
   std::vector<V>* gauges = gauge_force_.empty() ? nullptr : &gauge_force_;
-  terms::RatesOf<D> r{s, pairs_, active_, drho_, acc_, gauges};
+  terms::RatesOf<D> r{s, pairs_, active_, s.rho, s.v, c_, drho_, acc_, gauges};
   terms::apply_stage(terms_, terms::Stage::State, r);
   acc_.assign(n, V{});
   terms::apply_stage(terms_, terms::Stage::Force, r);

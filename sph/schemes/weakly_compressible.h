@@ -64,7 +64,7 @@ class WeaklyCompressibleOf : public SchemeOf<D> {
   neighbors::PairListOf<V> pairs_;
   std::vector<char> active_, wall_;
   std::vector<V> acc_;
-  std::vector<double> drho_;
+  std::vector<double> drho_, c_;   // c_: the signal speed c0 per particle
   std::vector<V> gauge_force_;
   double max_acc_ = 0.0;
 };

@@ -3,10 +3,16 @@
 namespace sph::terms {
 
 template <int D>
+std::string ArtificialViscosityOf<D>::describe() const {
+  if (av_.b == 0.0 && av_.k == 0.01)
+    return "Monaghan artificial viscosity alpha " + term_number(av_.a) + " (2.60-2.64)";
+  return "Monaghan artificial viscosity a " + term_number(av_.a) + " b " + term_number(av_.b) +
+         " k " + term_number(av_.k) + " (2.60-2.64)";
+}
+
+template <int D>
 void ArtificialViscosityOf<D>::apply(RatesOf<D>& r) {
-  const std::size_t n = static_cast<std::size_t>(r.s.size());
-  if (c_.size() != n || (n > 0 && c_[0] != fluid_.eos.c0)) c_.assign(n, fluid_.eos.c0);
-  physics::add_monaghan_viscosity(av_, r.pairs, r.s.m, r.s.rho, r.s.v, c_, r.active, r.acc);
+  physics::add_monaghan_viscosity(av_, r.pairs, r.s.m, r.rho, r.v, r.c, r.active, r.acc);
 }
 
 template class ArtificialViscosityOf<2>;

@@ -1,7 +1,9 @@
 #pragma once
 // Monaghan's artificial viscosity, book eqs. 2.60-2.64 (physics/artificial_viscosity_monaghan.h),
-// with the fluid's sound speed as the signal speed, added to the material's acceleration. Its
-// parameter: alpha (the linear coefficient; beta 0).
+// added to the material's acceleration with the signal speed, densities and velocities of the
+// evaluation (the water: c0; a solid: its elastic wave speed, and the walls' presented
+// velocity). Its parameters: the linear and quadratic coefficients and the singularity guard
+// (the water: ALPHA with beta 0; the solid: AVALPHA, AVBETA, AVEPS).
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/terms/term.h"
 
@@ -10,20 +12,15 @@ namespace sph::terms {
 template <int D>
 class ArtificialViscosityOf : public TermOf<D> {
  public:
-  ArtificialViscosityOf(double alpha, const FluidOf<D>& fluid)
-      : av_{alpha, 0.0, 0.01, fluid.h}, fluid_(fluid) {}
+  explicit ArtificialViscosityOf(const physics::MonaghanViscosity& av) : av_(av) {}
   Stage stage() const override { return Stage::Force; }
-  std::string describe() const override {
-    return "Monaghan artificial viscosity alpha " + term_number(av_.a) + " (2.60-2.64)";
-  }
-  std::string reads() const override { return "m rho v"; }
+  std::string describe() const override;
+  std::string reads() const override { return "m rho v c"; }
   std::string writes() const override { return "acc"; }
   void apply(RatesOf<D>& r) override;
 
  private:
   physics::MonaghanViscosity av_;
-  const FluidOf<D>& fluid_;
-  std::vector<double> c_;   // the signal speed per particle: c0
 };
 
 extern template class ArtificialViscosityOf<2>;

@@ -6,7 +6,7 @@ namespace sph::terms {
 
 template <int D>
 void ContinuityOf<D>::apply(RatesOf<D>& r) {
-  physics::continuity_rate(r.pairs, r.s.m, r.s.v, r.drho);
+  physics::continuity_rate(r.pairs, r.s.m, r.v, r.drho);
 }
 
 template class ContinuityOf<2>;

@@ -1,6 +1,7 @@
 #pragma once
 // The continuity equation in rate form, book eq. 2.55 (physics/continuity_rate.h): it sets
-// the density rate, so it is the first density-rate term of a list.
+// the density rate, so it is the first density-rate term of a list. It reads the velocities
+// of the evaluation (a solid's walls: their presented velocity).
 #include "sph/terms/term.h"
 
 namespace sph::terms {

@@ -39,12 +39,18 @@ struct FluidOf {
 // then the forces.
 enum class Stage { DensityRate, State, Force };
 
-// What one evaluation reads and writes.
+// What one evaluation reads and writes. The views rho, v and c are what the pair terms see:
+// the fluid schemes pass the particles' own density and velocity; the solid scheme the density
+// with the walls at rho0 and the walls' presented velocity (physics/solid_boundary.h). c is
+// the signal speed of each particle (the artificial viscosity's).
 template <int D>
 struct RatesOf {
   ParticleSetOf<D>& s;
   const neighbors::PairListOf<Vec<D>>& pairs;
   const std::vector<char>& active;   // the particles the rates move (the material)
+  const std::vector<double>& rho;    // densities the pair terms see [kg/m3]
+  const std::vector<Vec<D>>& v;      // velocities the pair terms see [m/s]
+  const std::vector<double>& c;      // signal speed per particle [m/s]
   std::vector<double>& drho;         // density rate [kg/m3/s]
   std::vector<Vec<D>>& acc;          // acceleration [m/s2], without the body force
   std::vector<Vec<D>>* gauges;       // force on each gauge [N/m in 2D, N in 3D], or null

@@ -26,7 +26,8 @@ TermListOf<D> weakly_compressible_terms(const Parameters& p, const FluidOf<D>& f
     add(std::make_unique<ViscousForceOf<D>>(fluid, p.noslip_beta_max, p.viscous_form == "central",
                                             p.wall_viscosity == "material"));
   if (p.artificial_viscosity > 0)
-    add(std::make_unique<ArtificialViscosityOf<D>>(p.artificial_viscosity, fluid));
+    add(std::make_unique<ArtificialViscosityOf<D>>(
+        physics::MonaghanViscosity{p.artificial_viscosity, 0.0, 0.01, fluid.h}));
   return t;
 }
 

@@ -101,7 +101,8 @@ TEST(WeaklyCompressibleTerms, RatesAreThoseOfThePhysicsFunctions) {
   sph::ParticleSet a = s;
   std::vector<double> drho;
   std::vector<sph::Vec2> acc(n);
-  sph::terms::RatesOf<2> r{a, pairs, active, drho, acc, nullptr};
+  const std::vector<double> c0(n, 20.0);
+  sph::terms::RatesOf<2> r{a, pairs, active, a.rho, a.v, c0, drho, acc, nullptr};
   sph::terms::apply_stage(terms, sph::terms::Stage::DensityRate, r);
   sph::terms::apply_stage(terms, sph::terms::Stage::State, r);
   sph::terms::apply_stage(terms, sph::terms::Stage::Force, r);
