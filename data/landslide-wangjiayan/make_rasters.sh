@@ -3,8 +3,10 @@
 # grids beside this script: ground.asc, the pre-failure ground, and thickness.asc, the release
 # thickness. 15 m cells over 1,200 m x 900 m; x down the slope, y across it.
 #   ground: a slope falling 350 m over 550 m (32.5 deg) onto the level valley floor of the town.
-#   release: a paraboloid lens under the slope, centred at x = 220 m, y = 450 m, half-axes
-#   250 m (x) and 200 m (y), 61 m thick at the centre: 4.8e6 m3 (book 7.4).
+#   release: a paraboloid lens under the slope, centred at x = 260 m, y = 450 m, half-axes
+#   250 m (x) and 200 m (y), 61 m thick at the centre: 4.8e6 m3 (book 7.4). The lens lies
+#   inside the grid (from x = 10 m), so that its whole volume is in the rasters and a section
+#   along y = 450 m (section.txt) meets the terrain at both ends of the release.
 set -eu
 cd "$(dirname "$0")"
 awk 'BEGIN {
@@ -17,7 +19,7 @@ awk 'BEGIN {
       for (k = 0; k < nx; k++) {
         x = (k + 0.5) * c
         z = x < 550 ? 350 * (550 - x) / 550 : 0
-        if (f == 1) { q = ((x - 220) / 250) ^ 2 + ((y - 450) / 200) ^ 2; z = q < 1 ? 61.1 * (1 - q) : 0 }
+        if (f == 1) { q = ((x - 260) / 250) ^ 2 + ((y - 450) / 200) ^ 2; z = q < 1 ? 61.1 * (1 - q) : 0 }
         line = line (k ? " " : "") sprintf("%.3f", z)
       }
       print line > out

@@ -4,8 +4,9 @@
 # data/landslide-tangjiashan on a Coulomb bed (wall_friction 30 and 20 deg, below their slopes)
 # at 20 m and 10 m come to rest, and the front and rear travel at 10 m lie within 5 % of those
 # at 20 m (measured: Donghekou -2.7 / -2.2 %, Tangjiashan +3.0 / +6.4 % rear, so the rear bound
-# is 8 %). On the book's no-slip bed the same sections shorten by a quarter from 20 to 10 m
-# (Donghekou front 323 -> 243 m), which is why a runout is quoted with its bed.
+# is 8 %). Wangjiayan's section (delta 20 deg) at 10 and 5 m: the front and rear within 3 %
+# (measured -0.6 / +1.9 %). On the book's no-slip bed the same sections shorten by a quarter
+# from 20 to 10 m (Donghekou front 323 -> 243 m), which is why a runout is quoted with its bed.
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-runout-spacing.XXXXXX")
@@ -40,4 +41,7 @@ compare dhk20 dhk10 front_travel_m 0.05
 compare dhk20 dhk10 rear_travel_m 0.05
 compare tjs20 tjs10 front_travel_m 0.05
 compare tjs20 tjs10 rear_travel_m 0.08
+for dx in 10 5; do run wjy$dx "$S/data/landslide-wangjiayan/section.txt" $dx 20; done
+compare wjy10 wjy5 front_travel_m 0.03
+compare wjy10 wjy5 rear_travel_m 0.03
 echo "PASS: the sections' runout on a Coulomb bed holds from 20 to 10 m"
