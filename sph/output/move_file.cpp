@@ -7,18 +7,6 @@
 
 namespace sph::output {
 
-namespace {
-
-// "# columns: id pmat x[m] ..." from the registry (particles/fields.h).
-template <int D>
-std::string move_columns(Mode mode) {
-  std::string line = "# columns:";
-  for (const FieldColumn<D>* c : columns_of<D>(mode, kMoveFile)) line += " " + column_label(*c);
-  return line;
-}
-
-}  // namespace
-
 MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& provenance,
                    long resume_step, int dimension)
     : file_(path), mode_(mode) {
@@ -27,7 +15,7 @@ MoveFile::MoveFile(const std::string& path, Mode mode, const std::string& proven
   // pressure; the stress and the plastic strain with a stress (the soil-water mode has both:
   // p is the water pressure, interpolated at the soil particles, the stress the soil's
   // effective stress); the excess pore pressure in the soil-water mode.
-  const std::string columns = dimension == 3 ? move_columns<3>(mode) : move_columns<2>(mode);
+  const std::string columns = "# columns:" + column_labels(mode, kMoveFile, dimension);
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     frames_ = copy_before_step(path, columns, resume_step, os);

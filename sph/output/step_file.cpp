@@ -7,18 +7,6 @@
 
 namespace sph::output {
 
-namespace {
-
-// "# columns: step time[s] id x[m] ..." from the registry (particles/fields.h).
-template <int D>
-std::string step_columns(Mode mode) {
-  std::string line = "# columns: step time[s]";
-  for (const FieldColumn<D>* c : columns_of<D>(mode, kStepFile)) line += " " + column_label(*c);
-  return line;
-}
-
-}  // namespace
-
 StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>& tracks,
                    std::vector<int> index, const std::string& provenance, long resume_step,
                    int dimension)
@@ -26,7 +14,7 @@ StepFile::StepFile(const std::string& path, Mode mode, const std::vector<Track>&
   // The registry's STEP.DAT columns: position, displacement, velocity and speed, the reported
   // pressure (mean stress in the solid modes), and with a stress its components, the strain
   // and the plastic strain.
-  const std::string columns = dimension == 3 ? step_columns<3>(mode) : step_columns<2>(mode);
+  const std::string columns = "# columns: step time[s]" + column_labels(mode, kStepFile, dimension);
   std::ostream& os = file_.stream();
   if (resume_step >= 0) {
     copy_before_step(path, columns, resume_step, os);

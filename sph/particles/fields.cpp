@@ -118,6 +118,21 @@ std::string column_label(const FieldColumn<D>& c) {
   return *c.unit ? std::string(c.name) + "[" + c.unit + "]" : std::string(c.name);
 }
 
+namespace {
+
+template <int D>
+std::string labels_of(Mode mode, FieldFile file) {
+  std::string line;
+  for (const FieldColumn<D>* c : columns_of<D>(mode, file)) line += " " + column_label(*c);
+  return line;
+}
+
+}  // namespace
+
+std::string column_labels(Mode mode, FieldFile file, int dimension) {
+  return dimension == 3 ? labels_of<3>(mode, file) : labels_of<2>(mode, file);
+}
+
 template <int D>
 RowFormat<D>::RowFormat(std::vector<const FieldColumn<D>*> columns, int FieldColumn<D>::*digits)
     : columns_(std::move(columns)) {

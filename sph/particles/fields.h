@@ -99,6 +99,10 @@ std::vector<const FieldColumn<D>*> columns_of(Mode mode, FieldFile file);
 template <int D>
 std::string column_label(const FieldColumn<D>& c);
 
+// The labels of the columns `file` writes for `mode` in `dimension` dimensions, each after a
+// space: the rest of a "# columns:" header line.
+std::string column_labels(Mode mode, FieldFile file, int dimension);
+
 // Formats rows of columns as text: integers as integers, the others %.Ng with the digits the
 // file gives each column, separated by single spaces. A row is written in a few calls, not one
 // per value (a 10^5-particle frame of MOVE.MGF has 1.4e6 values): each run of up to eight

@@ -1,5 +1,6 @@
 #include "sph/terms/constitutive_law.h"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -8,6 +9,12 @@
 #include "sph/terms/linear_elastic_law.h"
 
 namespace sph::terms {
+
+double uniform_wave_speed(double K, double G, double rho0, int n, std::vector<double>& c) {
+  const double v = std::sqrt((K + 4.0 * G / 3.0) / rho0);
+  c.assign(n, v);
+  return v;
+}
 
 template <int D>
 std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p) {

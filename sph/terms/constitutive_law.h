@@ -40,6 +40,10 @@ class ConstitutiveLawOf {
 template <int D>
 std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p);
 
+// The wave speed of a law of constant stiffness: one speed sqrt((K + 4G/3) / rho0) for every
+// particle; returns it.
+double uniform_wave_speed(double K, double G, double rho0, int n, std::vector<double>& c);
+
 // The loop every law shares: for each particle not skipped, the Jaumann step with the law's
 // pointwise update law(i, rotated stress, strain increment, plastic_shear, yielded) -> stress,
 // then the strains. Instantiated by each law with its own update, so the loop has no dispatch.

@@ -32,9 +32,7 @@ int LinearElasticLawOf<D>::update(StressFields& st, const std::vector<physics::V
 template <int D>
 double LinearElasticLawOf<D>::wave_speed(const ParticleSetOf<D>& s, const std::vector<double>&,
                                          std::vector<double>& c) const {
-  const double v = std::sqrt((el_.K + 4.0 * el_.G / 3.0) / rho0_);
-  c.assign(s.size(), v);
-  return v;
+  return uniform_wave_speed(el_.K, el_.G, rho0_, s.size(), c);
 }
 
 template class LinearElasticLawOf<2>;

@@ -14,13 +14,6 @@ const sph::Mode kModes[] = {sph::Mode::Water,         sph::Mode::Bingham, sph::M
                             sph::Mode::DruckerPrager, sph::Mode::CamClay, sph::Mode::SoilWater};
 
 template <int D>
-std::string header(sph::Mode mode, sph::FieldFile file) {
-  std::string line;
-  for (const auto* c : sph::columns_of<D>(mode, file)) line += " " + sph::column_label(*c);
-  return line;
-}
-
-template <int D>
 sph::ParticleSetOf<D> make_set(sph::Mode mode, int n) {
   sph::ParticleSetOf<D> s;
   s.resize_geometry(n);
@@ -34,17 +27,17 @@ sph::ParticleSetOf<D> make_set(sph::Mode mode, int n) {
 // The headers of MOVE.MGF and STEP.DAT as docs/formats.md gives them.
 TEST(Fields, HeadersOfTheSnapshotsAndTimeHistories) {
   using sph::Mode;
-  EXPECT_EQ(header<2>(Mode::Water, sph::kMoveFile),
+  EXPECT_EQ(sph::column_labels(Mode::Water, sph::kMoveFile, 2),
             " id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3] free[-]");
-  EXPECT_EQ(header<2>(Mode::DruckerPrager, sph::kMoveFile),
+  EXPECT_EQ(sph::column_labels(Mode::DruckerPrager, sph::kMoveFile, 2),
             " id pmat x[m] y[m] vx[m/s] vy[m/s] p[Pa] rho[kg/m3] sxx[Pa] syy[Pa] szz[Pa] sxy[Pa] epsp[-]");
-  EXPECT_EQ(header<3>(Mode::SoilWater, sph::kMoveFile),
+  EXPECT_EQ(sph::column_labels(Mode::SoilWater, sph::kMoveFile, 3),
             " id pmat x[m] y[m] z[m] vx[m/s] vy[m/s] vz[m/s] p[Pa] rho[kg/m3] free[-] sxx[Pa] "
             "syy[Pa] szz[Pa] sxy[Pa] sxz[Pa] syz[Pa] epsp[-] pex[Pa]");
-  EXPECT_EQ(header<2>(Mode::Elastic, sph::kStepFile),
+  EXPECT_EQ(sph::column_labels(Mode::Elastic, sph::kStepFile, 2),
             " id x[m] y[m] ux[m] uy[m] vx[m/s] vy[m/s] v[m/s] p[Pa] sxx[Pa] syy[Pa] szz[Pa] "
             "sxy[Pa] exx[-] eyy[-] exy[-] epsp[-]");
-  EXPECT_EQ(header<3>(Mode::Water, sph::kStepFile),
+  EXPECT_EQ(sph::column_labels(Mode::Water, sph::kStepFile, 3),
             " id x[m] y[m] z[m] ux[m] uy[m] uz[m] vx[m/s] vy[m/s] vz[m/s] v[m/s] p[Pa]");
 }
 
