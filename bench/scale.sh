@@ -23,7 +23,8 @@ dambreak-wc:dambreak:2:0.005:5e-4:10:scheme=weakly-compressible
 column-collapse:column-collapse:2:0.005:4e-5:20:
 bingham-slump:slump-1:2:0.01:0.005:10:
 bingham-slump-amg:slump-1:2:0.01:0.005:10:ppe_solver=amg
-dambreak-3d:dambreak-3d:3:0.01:1e-3:5:"
+dambreak-3d:dambreak-3d:3:0.01:1e-3:5:
+soil-water:soil-water-rest:2:0.01:1e-4:10:"
 table="$OUT/scale.md.tmp"
 {
   echo "# geosph bench-scale, $(date -u +%Y-%m-%d), $(nproc) cores, $OMP_NUM_THREADS threads: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')"

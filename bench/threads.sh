@@ -11,7 +11,7 @@ B=$(cd "$1" && pwd); OUT=$2
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 mkdir -p "$OUT"; OUT=$(cd "$OUT" && pwd)
 SIZE=${THREADS_SIZE:-1e5}
-CASES=${THREADS_CASES:-"dambreak-isph dambreak-wc column-collapse bingham-slump dambreak-3d"}
+CASES=${THREADS_CASES:-"dambreak-isph dambreak-wc column-collapse bingham-slump dambreak-3d soil-water"}
 for t in 1 2; do
   OMP_NUM_THREADS=$t SCALE_SIZES=$SIZE SCALE_RUNS=${THREADS_RUNS:-3} SCALE_STEPS_FACTOR=6 \
     SCALE_CASES="$CASES" "$ROOT/bench/scale.sh" "$B" "$OUT/t$t" > "$OUT/t$t.log" 2>&1 \
