@@ -233,7 +233,6 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
                                      !coulomb, coulomb ? &drag_ : nullptr};
     vin.amg = p_.viscous_solver == "amg";
     vin.amg_reuse = static_cast<int>(p_.amg_reuse);
-  vin.amg_reuse = static_cast<int>(p_.amg_reuse);
     vin.central = p_.viscous_form == "central";
     vin.mirror_wall_viscosity = p_.wall_viscosity == "material";
     for (int i = 0; i < n; ++i)

@@ -33,4 +33,17 @@ TEST(ParameterTable, KeysAreUnique) {
     for (std::size_t b = a + 1; b < t.size(); ++b) EXPECT_STRNE(t[a].key, t[b].key);
 }
 
+// A multigrid hierarchy serves at least one solve: AMGREUSE below 1 is refused by name.
+TEST(ParameterTable, AmgReuseBelowOneIsRefused) {
+  sph::Parameters p;
+  p.mode = sph::Mode::Water;
+  std::string all;
+  for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+  EXPECT_EQ(all.find("AMGREUSE"), std::string::npos) << all;
+  p.amg_reuse = 0;
+  all.clear();
+  for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+  EXPECT_NE(all.find("AMGREUSE"), std::string::npos) << all;
+}
+
 }  // namespace
