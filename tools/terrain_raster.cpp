@@ -50,20 +50,8 @@ int body(int argc, char** argv) {
     if (rel.empty()) throw sph::UsageError("--release " + std::to_string(id) + ": no such release");
     prof = sph::geometry::bed_profile(sc.terrain, rel, 0.5 * sc.params.spacing, sc.path);
   }
-  sph::geometry::Raster r;
-  const double x_first = prof.front().x, x_last = prof.back().x;
-  r.cols = static_cast<int>(std::floor((x_last - x_first) / cell + 1e-9)) + 1;
-  r.rows = std::max(2, static_cast<int>(std::ceil(width / cell)));
-  r.cell_x = cell;
-  r.cell_y = -cell;
-  r.x0 = x_first - 0.5 * cell;
-  r.y0 = r.rows * cell;
+  sph::geometry::Raster r = sph::geometry::extruded_raster(prof, cell, width);
   r.crs_wkt = sph::io::crs_from_epsg(static_cast<int>(std::lround(number(cli, "--epsg", 32633))));
-  r.z.resize(static_cast<std::size_t>(r.cols) * r.rows);
-  for (int row = 0; row < r.rows; ++row)
-    for (int col = 0; col < r.cols; ++col)
-      r.z[static_cast<std::size_t>(row) * r.cols + col] =
-          sph::geometry::profile_elevation(prof, std::min(x_last, r.centre_x(col)));
   sph::io::write_raster(cli.positional()[1], r);
   std::cerr << "terrain_raster: " << cli.positional()[1] << ": " << r.cols << " x " << r.rows
             << " cells of " << cell << " m, x " << r.centre_x(0) << " .. " << r.centre_x(r.cols - 1)

@@ -167,4 +167,21 @@ std::vector<ReleaseSpec> releases_below(const std::vector<Vec2>& profile,
   return out;
 }
 
+Raster extruded_raster(const std::vector<Vec2>& profile, double cell, double width) {
+  Raster r;
+  const double x_first = profile.front().x, x_last = profile.back().x;
+  r.cols = static_cast<int>(std::floor((x_last - x_first) / cell + 1e-9)) + 1;
+  r.rows = std::max(2, static_cast<int>(std::ceil(width / cell)));
+  r.cell_x = cell;
+  r.cell_y = -cell;
+  r.x0 = x_first - 0.5 * cell;
+  r.y0 = r.rows * cell;
+  r.z.resize(static_cast<std::size_t>(r.cols) * r.rows);
+  for (int row = 0; row < r.rows; ++row)
+    for (int col = 0; col < r.cols; ++col)
+      r.z[static_cast<std::size_t>(row) * r.cols + col] =
+          profile_elevation(profile, std::min(x_last, r.centre_x(col)));
+  return r;
+}
+
 }  // namespace sph::geometry

@@ -10,6 +10,7 @@
 
 #include "sph/core/vec2.h"
 #include "sph/geometry/polygon.h"
+#include "sph/geometry/raster.h"
 
 namespace sph::geometry {
 
@@ -56,5 +57,11 @@ std::vector<ReleaseSpec> releases_below(const std::vector<Vec2>& profile,
                                         const std::vector<Vec2>& surface, double tol, int id,
                                         const std::string& name, int line,
                                         const std::string& file);
+
+// A profile (x, z) extruded across y as a north-up height field: cell centres at x = x_first +
+// k * cell up to the profile's last station, rows from y = 0 to y = width (at least two), the
+// elevation of the profile at each centre. A 3D test terrain without a data file, and the
+// raster tools/terrain_raster writes (docs/validation-terrain.md).
+Raster extruded_raster(const std::vector<Vec2>& profile, double cell, double width);
 
 }  // namespace sph::geometry

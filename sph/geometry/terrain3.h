@@ -38,6 +38,7 @@ struct Terrain3Spec {
   double crop[4] = {0, 0, 0, 0};  // region of interest: x0 y0 x1 y1 in map coordinates
   std::vector<Release3> releases;  // in scene order; they must not overlap
   std::string source;         // for messages
+  bool extruded = false;      // from a profile extruded across the scene's width
 };
 
 struct Terrain3Grid {

@@ -295,8 +295,6 @@ Scene parse(const RecordFile& file) {
       if (polygon) {
         if (!raster.empty()) file.fail(r, "polygon", "give one of 'polygon', 'raster FILE' and 'thickness FILE'");
         if (!(depth > 0)) file.fail(r, "polygon", "needs its depth: 'release ID NAME polygon depth D'");
-        if (terrain_raster.empty())
-          file.fail(r, "polygon", "a release polygon is drawn in map coordinates and needs a terrain read from a raster");
         PolygonRelease pr{rel.id, rel.name, r.line, {}, depth};
         read_points("release " + std::to_string(id) + " polygon", pr.polygon);
         if (pr.polygon.size() > 3 &&
@@ -395,7 +393,46 @@ Scene parse(const RecordFile& file) {
       geometry::check_profile(t.profile, file.path(), t.line, "terrain " + t.name);
     }
   }
+  // A 3D terrain from profile points: the profile (x, z) extruded across y from 0 to the
+  // scene's width, in cells of the spacing, and each release given as a sliding surface (points)
+  // the bed under it extruded alike (geometry::extruded_raster, the rasters tools/terrain_raster
+  // writes): a 3D test terrain that needs no data file.
+  if (p.dimension == 3 && sc.has_terrain && terrain_raster.empty()) {
+    const geometry::TerrainSpec& t = sc.terrain;
+    if (sc.width_line == 0)
+      throw InputError({file.path(), t.line, "width"},
+                       "a 3D terrain given by its profile is extruded across y from 0 to the "
+                       "scene's width: give 'width W'");
+    geometry::Terrain3Spec& t3 = sc.terrain3;
+    t3.name = t.name;
+    t3.layers = t.layers;
+    t3.line = t.line;
+    t3.ground = geometry::extruded_raster(t.profile, p.spacing, sc.width);
+    t3.ground.path = file.path() + " line " + std::to_string(t.line) + " (terrain " + t.name + ")";
+    t3.extruded = true;
+    std::ostringstream os;
+    os << t.source << ", extruded over y 0 .. " << sc.width << " m";
+    t3.source = os.str();
+    const double snap = 0.5 * p.spacing;
+    for (const geometry::ReleaseSpec& rel : sc.releases) {
+      geometry::Release3 r3;
+      r3.id = rel.id;
+      r3.name = rel.name;
+      r3.line = rel.line;
+      r3.slip = geometry::extruded_raster(geometry::bed_profile(t, {rel}, snap, file.path()),
+                                          p.spacing, sc.width);
+      r3.slip.path = file.path() + " line " + std::to_string(rel.line) + " (release " +
+                     std::to_string(rel.id) + ")";
+      t3.releases.push_back(r3);
+    }
+    sc.releases.clear();
+    sc.has_terrain3 = true;
+  }
   for (const PolygonRelease& pr : polygon_releases) {
+    if (!sc.has_terrain3 && terrain_raster.empty())
+      throw InputError({file.path(), pr.line, "polygon"},
+                       "a release polygon is drawn in map coordinates: in 2D it needs a terrain "
+                       "read from a raster (its section line crosses the polygon)");
     if (sc.has_terrain3) {
       geometry::Release3 r3;
       r3.id = pr.id;
@@ -475,9 +512,6 @@ Scene parse(const RecordFile& file) {
                      "a 3D terrain needs its release: 'release ID NAME raster FILE' (sliding "
                      "surface), 'release ID NAME thickness FILE' or 'release ID NAME polygon "
                      "depth D' with its map points");
-  if (sc.has_terrain && !sc.has_terrain3 && p.dimension == 3)
-    throw InputError({file.path(), sc.terrain.line, "terrain"},
-                     "a 3D terrain comes from an elevation raster: 'terrain NAME raster FILE'");
   const Where whole{file.path(), 0, ""};
   if (!have_mode) throw InputError({file.path(), 0, "mode"}, "missing (water, bingham, elastic, "
                                                             "drucker-prager, cam-clay, soil-water)");
@@ -535,9 +569,10 @@ Scene parse(const RecordFile& file) {
     p.smoothing_length = (sc.smoothing_ratio > 0 ? sc.smoothing_ratio : fallback) * p.spacing;
   }
   if (sc.has_terrain3) {
-    if (!sc.walls.empty() || !sc.materials.empty() || sc.width_line)
+    if (!sc.walls.empty() || !sc.materials.empty() || (sc.width_line && !sc.terrain3.extruded))
       throw InputError({file.path(), sc.terrain3.line, "terrain"},
-                       "a 3D terrain scene takes no boundary, material or width");
+                       "a 3D terrain scene takes no boundary or material, and a width only when "
+                       "its terrain is a profile to extrude");
   } else if (sc.has_terrain) {
     const double snap = 0.5 * p.spacing;
     sc.bed = geometry::bed_profile(sc.terrain, sc.releases, snap, file.path());

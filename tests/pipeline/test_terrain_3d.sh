@@ -11,7 +11,10 @@
 #    between the block's thickness (0.1 m) and the height of the block tilted at the toe
 #    (0.166 m) plus half a spacing (measured 0.151 m), and every cell the deposit covers has an
 #    arrival time;
-#  - runout --post with the pre-failure ground as the survey, and --section through the maps.
+#  - runout --post with the pre-failure ground as the survey, and --section through the maps;
+#  - the same terrain given by its profile points in a 3D scene (extruded over 'width'): the
+#    particles of the GeoTIFF scene to the last digit, with no data file; a polygon release
+#    over it at its area times depth; a profile terrain without a width refused by name.
 set -eu
 B=$1; S=$2
 D=$S/data/slope-runout-3d
@@ -24,6 +27,22 @@ cmp -s "$W/ground.tif" "$D/ground.tif" || fail "ground.tif differs from what ter
 cmp -s "$W/slip.tif" "$D/slip.tif" || fail "slip.tif differs from what terrain_raster writes"
 
 "$B/discretize" "$D/scene.txt" -o "$W/r3" 2>"$W/d.log" || { cat "$W/d.log"; fail "discretize"; }
+# The profile of section.txt in a 3D scene: the same particles as the GeoTIFFs written from it.
+sed -e 's/^mode bingham/mode bingham\ndimension 3\nwidth 0.2/' -e 's/^gravity 0 -9.81/gravity 0 0 -9.81/' \
+  "$D/section.txt" > "$W/profile3.txt"
+"$B/discretize" "$W/profile3.txt" -o "$W/p3" 2>"$W/p3.log" || { cat "$W/p3.log"; fail "discretize (profile terrain in 3D)"; }
+grep -v '^#' "$W/p3/1.dat" > "$W/p3/1.dat.data"; grep -v '^#' "$W/r3/1.dat" > "$W/r3/1.dat.data"
+cmp -s "$W/p3/1.dat.data" "$W/r3/1.dat.data" || fail "the 3D terrain from the profile differs from the GeoTIFF scene's particles"
+echo "3D terrain from the profile: the GeoTIFF scene's $(awk 'NR==1{print $1}' "$W/r3/2.dat") particles, identical"
+# A polygon release over the extruded terrain: 0.1 m x 0.1 m on the slope (on cell edges), 0.04 m deep.
+awk '/^release/ { exit } { print }' "$W/profile3.txt" > "$W/poly3.txt"
+printf 'release 1 patch polygon depth 0.04\n  0.09 0.04\n  0.19 0.04\n  0.19 0.14\n  0.09 0.14\nend\n' >> "$W/poly3.txt"
+"$B/discretize" "$W/poly3.txt" -o "$W/q3" 2>"$W/q3.log" || { cat "$W/q3.log"; fail "discretize (polygon on a profile terrain)"; }
+grep "release 1:" "$W/q3.log"
+awk '/release 1:/ { v = $(NF-1); exit !(v > -2 && v < 2) }' "$W/q3.log" || fail "the polygon release's volume"
+grep -v '^width' "$W/profile3.txt" > "$W/nowidth.txt"
+if "$B/discretize" "$W/nowidth.txt" -o "$W/nw" 2>"$W/nw.log"; then fail "a 3D profile terrain without a width was accepted"; fi
+grep -q "width" "$W/nw.log" || { cat "$W/nw.log"; fail "the refusal does not name the width"; }
 grep "release 1:" "$W/d.log"
 awk '/release 1:/ { v = $(NF-1); exit !(v > -2 && v < 2) }' "$W/d.log" || fail "release volume"
 test -s "$W/r3/BED.tif" && test -s "$W/r3/SURFACE.tif" || fail "BED.tif, SURFACE.tif"

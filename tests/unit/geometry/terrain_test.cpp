@@ -102,3 +102,22 @@ TEST(Terrain, ReleasesBelowASampledSurfaceAreItsStretchesUnderTheProfile) {
   above[4].y = 100;
   EXPECT_THROW(g::releases_below(t.profile, above, 1e-6, 3, "slab", 9, "scene"), sph::InputError);
 }
+
+// A profile extruded across y: cell centres on the profile's stations from its first, rows
+// from y = 0 to the width, each column at the profile's elevation.
+TEST(ExtrudedRaster, CentresOnTheStationsAndTheProfilesElevation) {
+  const std::vector<sph::Vec2> profile = {{-0.1, 0.5}, {0.3, 0.1}, {1.0, 0.1}};
+  const sph::geometry::Raster r = sph::geometry::extruded_raster(profile, 0.05, 0.2);
+  EXPECT_EQ(r.cols, 23);   // -0.1 .. 1.0 every 0.05
+  EXPECT_EQ(r.rows, 4);
+  EXPECT_NEAR(r.centre_x(0), -0.1, 1e-12);
+  EXPECT_NEAR(r.centre_x(r.cols - 1), 1.0, 1e-12);
+  EXPECT_NEAR(r.centre_y(0), 0.175, 1e-12);
+  EXPECT_NEAR(r.centre_y(r.rows - 1), 0.025, 1e-12);
+  for (int row = 0; row < r.rows; ++row) {
+    EXPECT_NEAR(r.value(0, row), 0.5, 1e-12);
+    EXPECT_NEAR(r.value(4, row), 0.3, 1e-12);   // x = 0.1, halfway down the slope
+    EXPECT_NEAR(r.value(r.cols - 1, row), 0.1, 1e-12);
+  }
+  EXPECT_NEAR(sph::geometry::sample(r, 0.1, 0.1), 0.3, 1e-12);
+}
