@@ -437,12 +437,15 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   const double bound = cli.get_double("--max-error", -1);
   cli.finish();
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
-  if (par.mode != sph::Mode::SoilWater || par.dimension != 2 || !par.excess_pore_pressure)
+  if (par.mode != sph::Mode::SoilWater || !par.excess_pore_pressure)
     throw sph::InputError({dir + "/2.dat", 0, "EXCESS"},
-                          "consolidation compares a 2D soil-water run started with EXCESS 1");
+                          "consolidation compares a soil-water run started with EXCESS 1");
   if (!(par.sound_speed > 0))
     throw sph::InputError({dir + "/2.dat", 0, "C0"}, "give the water's sound speed: K_w = rho c0^2 enters c_v");
-  const double dx = par.spacing, g = std::hypot(par.gx, par.gy), n = par.porosity;
+  // 2D: y up; 3D: z up, and the judged region the middle half across y as well as x.
+  const bool three = par.dimension == 3;
+  const double dx = par.spacing, n = par.porosity,
+               g = std::sqrt(par.gx * par.gx + par.gy * par.gy + par.gz * par.gz);
   const double nu = par.poisson;
   const double e_oed = par.young * (1 - nu) / ((1 + nu) * (1 - 2 * nu));
   const double gamma_w = par.density * g;
@@ -453,18 +456,23 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
   // The excess pore pressure is the run's own output (physics/excess_pore_pressure.h).
   const int cid = move.require("id"), cpm = move.require("pmat"), cx = move.require("x"),
             cy = move.require("y"), cpex = move.require("pex");
-  // The layer from the first frame; the judged region is the middle half of its width.
+  const int cup = three ? move.require("z") : cy;
+  // The layer from the first frame; the judged region is the middle half of its width (and,
+  // in 3D, of its depth across y).
   std::map<int, double> y0;
-  double top = -1e300, bed = 1e300, xa = 1e300, xb = -1e300;
+  double top = -1e300, bed = 1e300, xa = 1e300, xb = -1e300, ya = 1e300, yb = -1e300;
   for (const auto& r : move.blocks().front().rows) {
     if (r[cpm] < 2) continue;
-    y0[static_cast<int>(r[cid])] = r[cy];
-    top = std::max(top, r[cy] + 0.5 * dx);
-    bed = std::min(bed, r[cy] - 0.5 * dx);
+    y0[static_cast<int>(r[cid])] = r[cup];
+    top = std::max(top, r[cup] + 0.5 * dx);
+    bed = std::min(bed, r[cup] - 0.5 * dx);
     xa = std::min(xa, r[cx]);
     xb = std::max(xb, r[cx]);
+    ya = std::min(ya, r[cy]);
+    yb = std::max(yb, r[cy]);
   }
   const double H = top - bed, xm0 = xa + 0.25 * (xb - xa), xm1 = xb - 0.25 * (xb - xa);
+  const double ym0 = ya + 0.25 * (yb - ya), ym1 = yb - 0.25 * (yb - ya);
   const double s_final = gamma_b * H * H / (2 * e_oed);
   std::printf("# consolidation %s: H %.4g m, E_oed %.5g Pa, K_w %.5g Pa, c_v %.5g m2/s, "
               "final settlement %.5g m\n", dir.c_str(), H, e_oed, k_w, cv, s_final);
@@ -477,9 +485,10 @@ int consolidation(const std::string& dir, sph::cli::Parser& cli) {
     int ntop = 0, nu2 = 0;
     for (const auto& r : b.rows) {
       if (r[cpm] < 2 || r[cx] < xm0 || r[cx] > xm1) continue;
+      if (three && (r[cy] < ym0 || r[cy] > ym1)) continue;
       const auto it = y0.find(static_cast<int>(r[cid]));
       if (it == y0.end()) continue;
-      if (it->second > top - dx) settle += it->second - r[cy], ++ntop;
+      if (it->second > top - dx) settle += it->second - r[cup], ++ntop;
       const double z = (top - it->second) / H;   // initial depth below the surface, over H
       const double u = r[cpex];
       const double ref = gamma_b * H * sph::analysis::terzaghi_excess_self_weight(z, T);
