@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <boost/filesystem.hpp>
 
@@ -360,6 +361,16 @@ Scene parse(const RecordFile& file) {
       if (key == "smoothing_length") have_h = true;
     }
   }
+  // The 3D terrain of the scene's terrain line over the height field `ground`.
+  auto start_terrain3 = [&](geometry::Raster ground) -> geometry::Terrain3Spec& {
+    geometry::Terrain3Spec& t3 = sc.terrain3;
+    t3.name = sc.terrain.name;
+    t3.layers = sc.terrain.layers;
+    t3.line = sc.terrain.line;
+    t3.ground = std::move(ground);
+    sc.has_terrain3 = true;
+    return t3;
+  };
   // The terrain from a raster: a section line through it (2D) or its area (3D).
   if (!terrain_raster.empty()) {
     geometry::TerrainSpec& t = sc.terrain;
@@ -369,15 +380,10 @@ Scene parse(const RecordFile& file) {
         throw InputError({file.path(), t.line, "section"},
                          "a 3D terrain takes the raster's area ('crop X0 Y0 X1 Y1' to cut it), "
                          "not a section line");
-      geometry::Terrain3Spec& t3 = sc.terrain3;
-      t3.name = t.name;
-      t3.layers = t.layers;
-      t3.line = t.line;
-      t3.ground = dem;
+      geometry::Terrain3Spec& t3 = start_terrain3(dem);
       t3.has_crop = have_crop;
       for (int c = 0; c < 4; ++c) t3.crop[c] = crop[c];
       t3.source = terrain_raster;
-      sc.has_terrain3 = true;
     } else {
       if (!section.given)
         throw InputError({file.path(), t.line, "section"},
@@ -403,11 +409,7 @@ Scene parse(const RecordFile& file) {
       throw InputError({file.path(), t.line, "width"},
                        "a 3D terrain given by its profile is extruded across y from 0 to the "
                        "scene's width: give 'width W'");
-    geometry::Terrain3Spec& t3 = sc.terrain3;
-    t3.name = t.name;
-    t3.layers = t.layers;
-    t3.line = t.line;
-    t3.ground = geometry::extruded_raster(t.profile, p.spacing, sc.width);
+    geometry::Terrain3Spec& t3 = start_terrain3(geometry::extruded_raster(t.profile, p.spacing, sc.width));
     t3.ground.path = file.path() + " line " + std::to_string(t.line) + " (terrain " + t.name + ")";
     t3.extruded = true;
     std::ostringstream os;
@@ -426,7 +428,6 @@ Scene parse(const RecordFile& file) {
       t3.releases.push_back(r3);
     }
     sc.releases.clear();
-    sc.has_terrain3 = true;
   }
   for (const PolygonRelease& pr : polygon_releases) {
     if (!sc.has_terrain3 && terrain_raster.empty())
