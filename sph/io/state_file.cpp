@@ -13,16 +13,8 @@
 
 namespace sph::io {
 
-namespace {
-
-// The state file's columns of a mode in D dimensions (particles/fields.h): 3D adds z, vz, nz
-// and z0 after their y siblings.
-template <int D>
-std::vector<const FieldColumn<D>*> columns_for(Mode mode) {
-  return columns_of<D>(mode, kStateFile);
-}
-
-}  // namespace
+// The columns are the registry's state-file columns of the mode (particles/fields.h): 3D adds
+// z, vz, nz and z0 after their y siblings.
 
 template <int D>
 void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
@@ -42,7 +34,7 @@ void write_state(const std::string& path, const ParticleSetOf<D>& s, Mode mode,
     std::snprintf(peak, sizeof peak, "%.17g", header.kinetic_peak);
     os << "# run: kinetic_peak " << peak << "\n";
   }
-  auto cols = columns_for<D>(mode);
+  auto cols = columns_of<D>(mode, kStateFile);
   // The solid scheme's end-of-step acceleration, when it has one (checkpoints, RESTART.DAT).
   const bool with_a = static_cast<int>(s.a.size()) == s.size() && s.size() > 0;
   const char* acc_names[] = {"ax", "ay", "az"};
@@ -110,7 +102,7 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
   s.allocate_state(mode);
   std::map<std::string, int> where;
   for (std::size_t k = 0; k < names.size(); ++k) where[names[k]] = static_cast<int>(k);
-  auto cols = columns_for<D>(mode);
+  auto cols = columns_of<D>(mode, kStateFile);
   if (D == 2 && where.count("z"))
     throw InputError({path, 0, "z"}, "a 3D state file (it has a z column), but 2.dat says NDIM 2");
   for (const FieldColumn<D>* c : cols)

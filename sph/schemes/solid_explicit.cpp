@@ -49,7 +49,7 @@ SolidExplicitOf<D>::SolidExplicitOf(const Parameters& p, const kernels::Kernel<D
     throw InputError({"2.dat", 0, "material"}, e.what());
   }
   corrected_divergence_ = p.stress_divergence == "corrected";
-  av_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
+  av_ = terms::solid_artificial_viscosity(p);
   const double w_dx = std::visit([&](const auto& k) { return k.W(p.spacing); }, kernel_);
   terms_ = terms::solid_terms<D>(p, w_dx, &C_);
   gauge_force_.assign(p.gauges.size(), V{});

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sph/physics/linear_elastic.h"
+#include "sph/terms/constitutive_law_loop.h"
 #include "sph/terms/term.h"
 
 namespace sph::terms {

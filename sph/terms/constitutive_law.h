@@ -44,14 +44,5 @@ std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p)
 // particle; returns it.
 double uniform_wave_speed(double K, double G, double rho0, int n, std::vector<double>& c);
 
-// The loop every law shares: for each particle not skipped, the Jaumann step with the law's
-// pointwise update law(i, rotated stress, strain increment, plastic_shear, yielded) -> stress,
-// then the strains. Instantiated by each law with its own update, so the loop has no dispatch.
-template <int D, class Update>
-int jaumann_update_all(StressFields& st, const std::vector<physics::VelocityGradientOf<D>>& L,
-                       const std::vector<char>& skip, double dt, physics::RotationScheme rotation,
-                       Update&& law);
-
 }  // namespace sph::terms
 
-#include "sph/terms/constitutive_law_loop.h"

@@ -1,6 +1,15 @@
 #pragma once
-// The definition of jaumann_update_all (terms/constitutive_law.h).
+// The loop every law shares (the laws' .cpp files include it): for each particle not skipped,
+// the Jaumann step with the law's pointwise update law(i, rotated stress, strain increment,
+// plastic_shear, yielded) -> stress, then the strains. Instantiated by each law with its own
+// update, so the loop has no dispatch.
+#include <vector>
+
 #include "sph/neighbors/parallel_threshold.h"
+#include "sph/particles/particle_set.h"
+#include "sph/physics/jaumann_rate.h"
+#include "sph/physics/stress_fields.h"
+#include "sph/physics/velocity_gradient.h"
 
 namespace sph::terms {
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "sph/terms/constitutive_law_loop.h"
 #include "sph/terms/term.h"
 
 namespace sph::terms {

@@ -6,6 +6,10 @@
 
 namespace sph::terms {
 
+physics::MonaghanViscosity solid_artificial_viscosity(const Parameters& p) {
+  return {p.av_alpha, p.av_beta, p.av_eps, p.smoothing_length};
+}
+
 template <int D>
 TermListOf<D> solid_terms(const Parameters& p, double w_dx,
                           const std::vector<physics::CorrectionMatrix<D>>* corrections) {
@@ -13,8 +17,7 @@ TermListOf<D> solid_terms(const Parameters& p, double w_dx,
   auto add = [&](auto term) { t.push_back(std::move(term)); };
   add(std::make_unique<StressDivergenceOf<D>>(p.stress_divergence == "corrected" ? corrections : nullptr));
   if (p.av_alpha > 0 || p.av_beta > 0)
-    add(std::make_unique<ArtificialViscosityOf<D>>(
-        physics::MonaghanViscosity{p.av_alpha, p.av_beta, p.av_eps, p.smoothing_length}));
+    add(std::make_unique<ArtificialViscosityOf<D>>(solid_artificial_viscosity(p)));
   if (p.artificial_stress > 0)
     add(std::make_unique<ArtificialStressOf<D>>(physics::ArtificialStress{p.artificial_stress, 4.0, w_dx}));
   return t;

@@ -4,10 +4,15 @@
 // density, the velocity gradient and the law's stress update are the scheme's integrator
 // stages (the density is a summation in most scenes, not a rate).
 #include "sph/config/parameters.h"
+#include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/kernel_correction.h"
 #include "sph/terms/term.h"
 
 namespace sph::terms {
+
+// The artificial viscosity of the solid scheme's parameters (AVALPHA, AVBETA, AVEPS, h): the
+// term's, and the gauges' share of it in the scheme.
+physics::MonaghanViscosity solid_artificial_viscosity(const Parameters& p);
 
 // corrections: the scheme's kernel-gradient corrections when STRDIV is corrected, else null.
 template <int D>
