@@ -21,6 +21,9 @@ echo "== soil-water-drag: relative velocity against exp(-lambda t) (eqs. 6.6-6.7
 check_case "$V" soil-water-drag 0.02 "$B/validate_liquefaction" drag "$OUT/soil-water-drag"
 echo "== consolidation-terzaghi: settlement and isochrones against Terzaghi's series (0.05 <= T_v <= 1)"
 check_case "$V" consolidation-terzaghi 0.05 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi"
+echo "== consolidation-terzaghi-3d: the same layer in 3D at 2 cm, rollers at every side"
+ensure_run "$B" "$OUT" consolidation-terzaghi-3d
+check_case "$V" consolidation-terzaghi-3d 0.05 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi-3d"
 echo "== darcy-seepage: the Darcy flux n (v_w - v_s) against k i, the soil's shear against the seepage force (reported)"
 check_case "$V" darcy-seepage 0.02 "$B/validate_liquefaction" darcy "$OUT/darcy-seepage"
 echo "== liquefied-block-coupled: soil and water fronts (book 6.2.3: the water runs ahead)"

@@ -82,6 +82,7 @@ Discretization3 extrude(const Scene& sc, const Discretization& sec) {
         for (int a = 0; a < nx; ++a)
           for (int c = 0; c < nz; ++c) {
             add(rest, {x0 + a * dx, y, z0 + c * dx}, normal);
+            if (sc.side_wall_rollers) s.pnbf.back() = kFixedAcross;
             s.layer.back() = layer;
             const auto g = section_gauge.find({a, c});
             s.gauge.back() = g == section_gauge.end() ? 0 : g->second;

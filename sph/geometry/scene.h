@@ -58,9 +58,10 @@ struct Scene {
   int spacing_line = 0;          // the line of 'spacing' (for the size check)
   // 3D (dimension 3): the walls and contours are drawn in the x-z section (points 'x z', z up)
   // and extruded across y from 0 to `width`; `side_walls` closes the two ends y = 0 and
-  // y = width with wall layers.
+  // y = width with wall layers; `side_walls roller` makes them rollers (pnbf kFixedAcross).
   double width = 0.0;
   bool side_walls = true;
+  bool side_wall_rollers = false;
   int width_line = 0;
   // 3D alternative to `width`: `revolve` turns the x-z section about its axis x = 0 (x is the
   // radius), for axisymmetric bodies such as a granular column (geometry/revolve.h).

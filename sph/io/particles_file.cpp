@@ -73,7 +73,9 @@ ParticleSetOf<D> read_particles(const std::string& path) {
     long pmat = file.integer(r, col++, "pmat");
     if (pmat < 0) file.fail(r, "pmat", "material must be 0 (boundary) or a positive id");
     long pnbf = file.integer(r, col++, "pnbf");
-    if (pnbf < 0 || pnbf > 3) file.fail(r, "pnbf", "must be 0 (free), 1 (x), 2 (y) or 3 (both)");
+    if (pnbf < 0 || pnbf > largest_dof<D>())
+      file.fail(r, "pnbf", D == 3 ? "must be 0 (free), 1 (x), 2 (z), 3 (all) or 4 (y alone)"
+                                  : "must be 0 (free), 1 (x), 2 (y) or 3 (both)");
     long layer = file.integer(r, col++, "layer");
     if (layer < 0) file.fail(r, "layer", "must not be negative");
     s.pmat[i] = static_cast<int>(pmat);

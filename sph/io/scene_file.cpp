@@ -109,9 +109,12 @@ Scene parse(const RecordFile& file) {
       sc.revolve = true;
       sc.revolve_line = r.line;
     } else if (key == "side_walls") {
-      if (r.tokens.size() != 2 || (r.tokens[1] != "0" && r.tokens[1] != "1"))
-        file.fail(r, "side_walls", "expected 0 (open ends) or 1 (walls at y = 0 and y = width)");
-      sc.side_walls = r.tokens[1] == "1";
+      if (r.tokens.size() != 2 || (r.tokens[1] != "0" && r.tokens[1] != "1" && r.tokens[1] != "roller"))
+        file.fail(r, "side_walls",
+                  "expected 0 (open ends), 1 (walls at y = 0 and y = width) or roller (walls "
+                  "fixing only the velocity across)");
+      sc.side_walls = r.tokens[1] != "0";
+      sc.side_wall_rollers = r.tokens[1] == "roller";
     } else if (key == "slope") {
       // A flume inclined by `slope` degrees, descending to the right: gravity is rotated
       // into the flume's frame, so walls and contours are drawn as if the flume were level.

@@ -128,7 +128,8 @@ ParticleSetOf<D> read_state(const std::string& path, Mode mode, long expected_co
       file.fail(r, "id", "ids must increase and lie in 1 .. N (particles that left are missing)");
     if (!(s.m[i] > 0)) file.fail(r, "m", "mass must be positive");
     if (!(s.rho[i] > 0)) file.fail(r, "rho", "density must be positive");
-    if (s.pnbf[i] < 0 || s.pnbf[i] > 3) file.fail(r, "pnbf", "must be 0, 1, 2 or 3");
+    if (s.pnbf[i] < 0 || s.pnbf[i] > largest_dof<D>())
+      file.fail(r, "pnbf", D == 3 ? "must be 0, 1, 2, 3 or 4" : "must be 0, 1, 2 or 3");
   }
   return s;
 }

@@ -9,8 +9,11 @@
 
 namespace sph {
 
-// Degree-of-freedom flag pnbf of book 2.5.4.
-enum Dof : int { kFree = 0, kFixedX = 1, kFixedY = 2, kFixedXY = 3 };
+// Degree-of-freedom flag pnbf of book 2.5.4. 3D only: kFixedAcross fixes y (across an
+// extruded section) alone, the rollers closing its ends (`side_walls roller`).
+enum Dof : int { kFree = 0, kFixedX = 1, kFixedY = 2, kFixedXY = 3, kFixedAcross = 4 };
+template <int D>
+constexpr int largest_dof() { return D == 3 ? kFixedAcross : kFixedXY; }
 
 struct StressFields {
   // Cauchy stress (tension positive) and total strain. 2D: plane strain keeping sigma_zz (the

@@ -9,7 +9,7 @@ void boundary_presented_velocity(const ParticleSetOf<D>& s,
                                  const neighbors::PairListOf<Vec<D>>& pairs,
                                  const std::vector<double>& rho, const std::vector<Vec<D>>& v,
                                  const std::vector<Vec<D>>& v_prescribed,
-                                 std::vector<Vec<D>>& v_out) {
+                                 std::vector<Vec<D>>& v_out, bool mirror) {
   using V = Vec<D>;
   const int n = s.size();
   v_out.resize(n);
@@ -22,7 +22,8 @@ void boundary_presented_velocity(const ParticleSetOf<D>& s,
     V vp = v_prescribed[i];
     const int f = s.pnbf[i];
     const bool fix_x = f == kFixedX || f == kFixedXY, fix_y = f == kFixedY || f == kFixedXY;
-    if (!(fix_x && fix_y)) {
+    const bool fix_across = f == kFixedXY || f == kFixedAcross;   // 3D: the y component
+    if (!(fix_x && fix_y) || mirror) {
       V sum;
       double w = 0.0;
       for (int k = pairs.offset[i]; k < pairs.offset[i + 1]; ++k) {
@@ -33,12 +34,16 @@ void boundary_presented_velocity(const ParticleSetOf<D>& s,
         w += vw;
       }
       if (w > 0.0) {
-        if (!fix_x) vp.x = sum.x / w;
+        V avg;
+        for (int c = 0; c < D; ++c) avg[c] = sum[c] / w;
+        // A fixed component: the prescribed value, or mirrored about it.
+        const V fixed = mirror ? vp * 2.0 - avg : vp;
+        vp.x = fix_x ? fixed.x : avg.x;
         if constexpr (D == 2) {
-          if (!fix_y) vp.y = sum.y / w;
+          vp.y = fix_y ? fixed.y : avg.y;
         } else {
-          vp.y = sum.y / w;   // across the section: free unless every component is fixed
-          if (!fix_y) vp.z = sum.z / w;
+          vp.y = fix_across ? fixed.y : avg.y;   // across the section
+          vp.z = fix_y ? fixed.z : avg.z;
         }
       }
     }
@@ -49,10 +54,10 @@ void boundary_presented_velocity(const ParticleSetOf<D>& s,
 template void boundary_presented_velocity(const ParticleSetOf<2>&,
                                           const neighbors::PairListOf<Vec2>&,
                                           const std::vector<double>&, const std::vector<Vec2>&,
-                                          const std::vector<Vec2>&, std::vector<Vec2>&);
+                                          const std::vector<Vec2>&, std::vector<Vec2>&, bool);
 template void boundary_presented_velocity(const ParticleSetOf<3>&,
                                           const neighbors::PairListOf<Vec3>&,
                                           const std::vector<double>&, const std::vector<Vec3>&,
-                                          const std::vector<Vec3>&, std::vector<Vec3>&);
+                                          const std::vector<Vec3>&, std::vector<Vec3>&, bool);
 
 }  // namespace sph::physics

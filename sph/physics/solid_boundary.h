@@ -15,7 +15,8 @@
 // eq. 2.59; a fixed wall picks up the stress of the material pressing on it.
 //
 // 3D (z vertical, the section's y axis): pnbf 1 fixes x, 2 fixes z, 3 fixes all three
-// components; y (across the extruded section) is free unless pnbf is 3.
+// components, 4 fixes y alone (a roller across the section); y (across the extruded section)
+// is free unless pnbf is 3 or 4.
 #include <vector>
 
 #include "sph/core/vec.h"
@@ -25,12 +26,16 @@
 namespace sph::physics {
 
 // v_out = v for material particles; the presented velocity above for boundary particles,
-// from their prescribed velocity v_prescribed.
+// from their prescribed velocity v_prescribed. With `mirror`, a fixed component presents the
+// prescribed value mirrored about the Shepard average instead, 2 v_prescribed - v_avg (the
+// no-slip wall velocity of Adami et al. 2012): a velocity field that vanishes at the wall line
+// is then continued through it, so that the velocity gradient of the material's first rows
+// is not cut short by walls at rest.
 template <int D>
 void boundary_presented_velocity(const ParticleSetOf<D>& s,
                                  const neighbors::PairListOf<Vec<D>>& pairs,
                                  const std::vector<double>& rho, const std::vector<Vec<D>>& v,
                                  const std::vector<Vec<D>>& v_prescribed,
-                                 std::vector<Vec<D>>& v_out);
+                                 std::vector<Vec<D>>& v_out, bool mirror = false);
 
 }  // namespace sph::physics

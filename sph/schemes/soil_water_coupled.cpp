@@ -100,7 +100,9 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
                     : std::string()) +
           ", Jaumann rate, continuity (2.55) of (1 - n) rho_s",
       "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
-          term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64)",
+          term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64); walls "
+          "present the soil a velocity mirrored about the prescribed one in each fixed direction "
+          "(Adami et al. 2012), the soil's average in each free one",
       "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
           term_number(p_.permeability) + " m/s" + soil_layers_text() + " between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
       "velocity Verlet (2.121-2.124)"};
@@ -224,7 +226,7 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   verlet_.invalidate();
   build_pairs(s);
   phase_views(s);
-  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_);
+  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_, true);
   accelerations(s);
   if (static_cast<int>(s.a.size()) == n) {
     // A restart continues with the acceleration the unbroken run had (see SolidExplicit).
@@ -468,7 +470,7 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   }
   build_pairs(s);
   phase_views(s);
-  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_);
+  physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_, true);
   update_densities(s, dt);
   phase_views(s);   // the intrinsic densities of the new partial densities
   update_soil_stress(s, dt);

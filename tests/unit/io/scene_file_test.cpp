@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "../test_support.h"
+#include "sph/geometry/discretize.h"
+#include "sph/geometry/extrude.h"
 
 namespace {
 // Lines 1-5.
@@ -74,4 +77,27 @@ TEST(SceneFile, BadScenesNameTheLine) {
   EXPECT_INPUT_ERROR(parse(kHead + "young 1e6\n" + mat), "s.txt:6", "field 'young'",
                      "does not apply");
   EXPECT_INPUT_ERROR(parse(kHead), "s.txt", "neither boundaries nor materials");
+}
+
+// 3D end walls: by default they copy the degree-of-freedom flag of a section wall at rest;
+// `side_walls roller` makes them rollers that fix only the velocity across (pnbf 4).
+TEST(SceneFile, RollerEndWallsFixOnlyTheVelocityAcross) {
+  const std::string body =
+      "mode elastic\ndensity 2000\nyoung 1e6\npoisson 0.3\nsteps 10\ndt 1e-4\nspacing 0.01\n"
+      "dimension 3\nwidth 0.03\ngravity 0 0 -9.81\n";
+  const std::string walls = "boundary floor layers 2\n 0 0\n 0.05 0\nend\n"
+                            "material 1\n 0 0\n 0.05 0\n 0.05 0.03\n 0 0.03\nend\n";
+  auto end_wall_flags = [&](const std::string& side) {
+    const sph::io::Scene sc = parse(body + side + walls);
+    const auto d3 = sph::geometry::extrude(sc, sph::geometry::discretize(sc));
+    std::set<int> flags;
+    for (int i = 0; i < d3.particles.size(); ++i)
+      if (d3.particles.is_boundary(i) && std::abs(d3.particles.normal[i].y) > 0.5)
+        flags.insert(d3.particles.pnbf[i]);
+    return flags;
+  };
+  EXPECT_EQ(end_wall_flags(""), std::set<int>{sph::kFixedXY});
+  EXPECT_EQ(end_wall_flags("side_walls roller\n"), std::set<int>{sph::kFixedAcross});
+  EXPECT_INPUT_ERROR(parse(body + "side_walls 2\n" + walls), "s.txt:11", "field 'side_walls'",
+                     "roller");
 }
