@@ -9,12 +9,15 @@
 #  - the drag of eqs. 6.6-6.7 on a free block (data/soil-water-drag, 0.3 s): the relative
 #    velocity within 2 % of exp(-lambda t) (0.044 %);
 #  - Terzaghi's self-weight consolidation (data/consolidation-terzaghi, 2 s, T_v to 1.3): over
-#    0.05 <= T_v <= 1 the surface settlement within 5 % of the final settlement of the series
-#    (the issue's bound; measured 2.9 %) and the excess pore pressure isochrones within 5 % RMS
-#    of gamma' H (the issue's bound; measured 4.2 %);
+#    0.05 <= T_v <= 1 the surface settlement within 2 % of the final settlement of the series
+#    (the issue's bound is 5 %; measured 0.73 %, and 3.3 % while the walls presented the soil
+#    their prescribed velocity unmirrored: the floor's first row compressed twice over) and the
+#    excess pore pressure isochrones within 5 % RMS of gamma' H (the issue's bound; measured
+#    3.2 %);
 #  - Darcy's law (data/darcy-seepage, periodic along x, head gradient 0.5, 0.5 s): the flux
-#    n (v_w - v_s) within 2 % of k i (the issue's bound; measured 0.4 %), and the soil sheared by
-#    the seepage force within 10 % RMS of gamma_w i (H y - y^2/2) / G (measured 7.6 %);
+#    n (v_w - v_s) within 2 % of k (i - a / g), a the ringing column's mean water acceleration
+#    (the issue's bound; measured 0.15 %; 1.9 % against k i), and the soil sheared by
+#    the seepage force within 10 % RMS of gamma_w i (H y - y^2/2) / G (measured 4.8 %);
 #  - a stiff drag (k = 1e-7 m/s, lambda dt = 5e3) runs without NaN and holds the phases together;
 #  - a restart continues to the drag solve's tolerance: 17 + 23 steps give the RESTART.DAT and
 #    STEP.DAT of 40 within 1e-7 relative (the Verlet acceleration is carried in the state; the
@@ -55,7 +58,7 @@ run_scene "$B" "$S/data/soil-water-drag/scene.txt" "$W/drag" || fail "drag: $(ta
 run_scene "$B" "$S/data/consolidation-terzaghi/scene.txt" "$W/terz" ||
   fail "consolidation: $(tail -1 "$W/terz/dlsph.log")"
 "$B/validate_liquefaction" consolidation "$W/terz" | tail -2 | tee "$W/terz.txt"
-awk '$1 == "settlement_error_max" && $2 > 0.05 {print "consolidation: settlement more than 5 % off"; exit 1}
+awk '$1 == "settlement_error_max" && $2 > 0.02 {print "consolidation: settlement more than 2 % off"; exit 1}
      $1 == "isochrone_error_max" && $2 > 0.05 {print "consolidation: isochrones more than 5 % off"; exit 1}' "$W/terz.txt"
 
 # Two layers side by side along the flow, k 1e-3 below and 1e-4 above (material 3's own):
