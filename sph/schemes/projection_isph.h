@@ -24,18 +24,21 @@
 #include "sph/config/parameters.h"
 #include "sph/neighbors/pair_list.h"
 #include "sph/neighbors/verlet_list.h"
-#include "sph/physics/pressure_poisson.h"
-#include "sph/physics/viscosity_implicit.h"
 #include "sph/physics/viscosity_law.h"
-#include "sph/physics/wall_friction_coulomb.h"
 #include "sph/physics/body_force.h"
 #include "sph/schemes/scheme.h"
+#include "sph/terms/projection_term.h"
 
 namespace sph::schemes {
 
 using physics::ViscosityLaw;
 using physics::ViscosityLawOf;
 
+// The integrator of the projection scheme: one step in the stages of terms/projection_term.h,
+// each stage running the scheme's term list (terms/projection_terms.h). The integrator itself
+// owns the configurations: the density summation (2.51) at x^n, the intermediate
+// configuration x* = x^n + dt u* whose density the density-invariant source needs, the move
+// x^{n+1} = x^n + dt (v^n + v_move) / 2, and the step bound.
 template <int D>
 class ProjectionISPHOf : public SchemeOf<D> {
  public:
@@ -50,31 +53,18 @@ class ProjectionISPHOf : public SchemeOf<D> {
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
-  // The viscous term is implicit when dt exceeds this (eq. 2.108's 0.125 h^2 / nu).
-  double explicit_viscous_limit() const;
-
  private:
-  void viscous_predictor(Particles& s, double dt, StepReport& report);
-
   Parameters p_;
   kernels::Kernel<D> kernel_;
-  ViscosityLawOf<D> law_;
-  std::string law_name_;
-  double h_, dx_;
   V g_;                        // the body force of the current step (body_ at its time)
   physics::BodyForceOf<D> body_;
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
-  physics::PressurePoisson poisson_;
-  std::vector<double> rho_n_, rho_star_, rho_eff_, mu_, div_;
-  std::vector<V> acc_, ustar_, xn_, vhat_, vnew_;
+  terms::ProjectionTermListOf<D> terms_;
+  std::vector<double> rho_n_, rho_star_, rho_eff_;
+  std::vector<V> ustar_, xn_, vnew_;
   std::vector<V> gauge_force_;
-  double max_mu_ = 0.0;
-  double tan_delta_ = 0.0;           // Coulomb walls (NNB = 2, wall_friction > 0)
-  physics::WallDragOf<D> drag_;
   double max_acc_ = 0.0;
-  bool implicit_used_ = false;
-  physics::ImplicitViscousSolver<D> viscous_solver_;
 };
 using ProjectionISPH = ProjectionISPHOf<2>;
 using ProjectionISPH3 = ProjectionISPHOf<3>;

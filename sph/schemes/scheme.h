@@ -12,17 +12,8 @@
 
 namespace sph::schemes {
 
-// What one (sub-)step did, for the progress line and the run summary.
-struct StepReport {
-  int solver_iterations = 0;     // pressure Poisson (water) or implicit viscosity iterations
-  double solver_residual = 0.0;  // relative residual of the last solve
-  double solver_seconds = 0.0;   // wall time of the pressure solve (assembly, setup, iterations)
-  int implicit_iterations = 0;   // implicit viscous solve, when used
-  int amg_setups = 0;            // BoomerAMG hierarchies built (physics/pressure_solver_amg.h)
-  int free_surface = 0;          // particles with the Dirichlet condition
-  int wall_corrections = 0;      // particles put back by the wall guard
-  int plastic = 0;               // particles on the yield surface (EP modes)
-};
+// What one (sub-)step did (terms/term.h).
+using terms::StepReport;
 
 // The stable step of the current state and which limit sets it (book eq. 2.108).
 struct StepBound {

@@ -34,6 +34,18 @@ struct FluidOf {
   Vec<D> g{};               // body force [m/s2]
 };
 
+// What one (sub-)step did, for the progress line and the run summary.
+struct StepReport {
+  int solver_iterations = 0;     // pressure Poisson (water) or implicit viscosity iterations
+  double solver_residual = 0.0;  // relative residual of the last solve
+  double solver_seconds = 0.0;   // wall time of the pressure solve (assembly, setup, iterations)
+  int implicit_iterations = 0;   // implicit viscous solve, when used
+  int amg_setups = 0;            // BoomerAMG hierarchies built (physics/pressure_solver_amg.h)
+  int free_surface = 0;          // particles with the Dirichlet condition
+  int wall_corrections = 0;      // particles put back by the wall guard
+  int plastic = 0;               // particles on the yield surface (EP modes)
+};
+
 // When in an evaluation of the rates a term runs: the density rate of the present
 // configuration, then the state that follows from the density (pressures, the walls' state),
 // then the forces.

@@ -1,0 +1,41 @@
+#pragma once
+// The free-surface particles of the projection scheme: where the pressure equation takes its
+// Dirichlet condition p = 0. By density (book eq. 2.115: rho < beta rho0, FSBETA) and, where the
+// scene asks (`free_surface_divr`, FSDIVR), also by the divergence of the position (Lee et al.
+// 2008, physics/free_surface.h). Both act in the FreeSurface stage, on the solve's configuration.
+#include "sph/terms/projection_term.h"
+
+namespace sph::terms {
+
+template <int D>
+class FreeSurfaceByDensityOf : public ProjectionTermOf<D> {
+ public:
+  FreeSurfaceByDensityOf(double rho0, double beta) : rho0_(rho0), beta_(beta) {}
+  std::string describe() const override;
+  std::string reads() const override { return "rho"; }
+  std::string writes() const override { return "free"; }
+  void apply(ProjectionStage stage, ProjectionStepOf<D>& st) override;
+
+ private:
+  double rho0_, beta_;
+};
+
+template <int D>
+class FreeSurfaceByDivergenceOf : public ProjectionTermOf<D> {
+ public:
+  FreeSurfaceByDivergenceOf(double rho0, double limit) : rho0_(rho0), limit_(limit) {}
+  std::string describe() const override;
+  std::string reads() const override { return "x m"; }
+  std::string writes() const override { return "free"; }
+  void apply(ProjectionStage stage, ProjectionStepOf<D>& st) override;
+
+ private:
+  double rho0_, limit_;
+};
+
+extern template class FreeSurfaceByDensityOf<2>;
+extern template class FreeSurfaceByDensityOf<3>;
+extern template class FreeSurfaceByDivergenceOf<2>;
+extern template class FreeSurfaceByDivergenceOf<3>;
+
+}  // namespace sph::terms
