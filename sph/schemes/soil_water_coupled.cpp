@@ -9,22 +9,19 @@
 
 #include "sph/core/error.h"
 #include "sph/neighbors/parallel_threshold.h"
-#include "sph/physics/density_diffusion_molteni2009.h"
 #include "sph/physics/drag_biot.h"
 #include "sph/physics/mixture_porosity.h"
 #include "sph/physics/excess_pore_pressure.h"
 #include "sph/physics/solid_boundary.h"
-#include "sph/physics/stress_divergence.h"
 #include "sph/physics/stress_fields.h"
 #include "sph/physics/velocity_gradient.h"
-#include "sph/physics/wall_pressure_adami2012.h"
-#include "sph/physics/wall_stress_extrapolation.h"
 #include "sph/schemes/time_step_bound.h"
+#include "sph/terms/soil_water_terms.h"
 
 namespace sph::schemes {
 
 namespace {
-constexpr char kWall = 0, kWater = 1, kSoil = 2;
+constexpr char kWall = terms::kWallPhase, kWater = terms::kWaterPhase, kSoil = terms::kSoilPhase;
 }  // namespace
 
 template <int D>
@@ -76,36 +73,34 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
     n_max_ = std::max(n_max_, e.porosity);
   }
   c_soil_ = std::sqrt((elastic_.K + 4.0 * elastic_.G / 3.0) / ((1 - n_max_) * p.soil_density));
+  terms_ = terms::soil_water_terms<D>(
+      p_, terms::SoilWaterMaterialOf<D>{eos_, av_soil_, av_water_, head_water_, head_soil_, rho_soil_wall_});
 }
 
 template <int D>
 std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
   std::vector<std::string> t = {
       "phases: water (material 1) and soil (material 2), overlapping; pair lists water-water, "
-      "soil-soil, water-soil",
-      "water: continuity of the partial density n rho_w (2.55), Tait (6.2) on rho / n, gamma " +
-          term_number(eos_.gamma) + ", c0 " + term_number(eos_.c0) + " m/s; walls by Adami et al. 2012",
-      "water: delta-SPH density diffusion " + term_number(p_.density_diffusion) + " (Molteni 2009)",
-      "water: -grad p / rho_w (2.22, volume form)" +
-          (av_water_.a > 0 ? ", Monaghan artificial viscosity alpha " + term_number(av_water_.a)
-                           : std::string()),
+      "soil-soil, water-soil"};
+  for (const auto& term : terms_) t.push_back(terms::term_line(*term));
+  t.push_back(
       "soil: elastic, E " + term_number(p_.young) + " Pa, nu " + term_number(p_.poisson) +
-          " (6.3-6.5)" +
-          (gamma_ref_ > 0 ? ", decaying as E / (1 + gamma / " + term_number(gamma_ref_) +
-                                ") (Hardin and Drnevich 1972)"
-                          : std::string()) +
-          (plastic_ ? ", Drucker-Prager on the effective stress (2.86-2.91), phi " +
-                          term_number(p_.friction_angle) + " deg, c " + term_number(p_.cohesion) +
-                          " Pa, psi " + term_number(p_.dilatancy_angle) + " deg"
-                    : std::string()) +
-          ", Jaumann rate, continuity (2.55) of (1 - n) rho_s",
-      "soil: div sigma' (2.59) - grad p / rho_s (the pore pressure), Monaghan viscosity a " +
-          term_number(av_soil_.a) + " b " + term_number(av_soil_.b) + " (2.60-2.64); walls "
-          "present the soil a velocity mirrored about the prescribed one in each fixed direction "
-          "(Adami et al. 2012), the soil's average in each free one",
-      "drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) + ", k " +
-          term_number(p_.permeability) + " m/s" + soil_layers_text() + " between both phases' Shepard averages at every particle: backward Euler after each half kick (conjugate gradients), momentum to round-off",
-      "velocity Verlet (2.121-2.124)"};
+      " (6.3-6.5)" +
+      (gamma_ref_ > 0 ? ", decaying as E / (1 + gamma / " + term_number(gamma_ref_) +
+                            ") (Hardin and Drnevich 1972)"
+                      : std::string()) +
+      (plastic_ ? ", Drucker-Prager on the effective stress (2.86-2.91), phi " +
+                      term_number(p_.friction_angle) + " deg, c " + term_number(p_.cohesion) +
+                      " Pa, psi " + term_number(p_.dilatancy_angle) + " deg"
+                : std::string()) +
+      ", Jaumann rate");
+  t.push_back("walls present the soil a velocity mirrored about the prescribed one in each fixed "
+              "direction (Adami et al. 2012), the soil's average in each free one");
+  t.push_back("drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) +
+              ", k " + term_number(p_.permeability) + " m/s" + soil_layers_text() +
+              " between both phases' Shepard averages at every particle: backward Euler after "
+              "each half kick (conjugate gradients), momentum to round-off");
+  t.push_back("velocity Verlet (2.121-2.124)");
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
                 " along x: the pore-pressure gradient -rho_w g i on both phases");
@@ -276,36 +271,17 @@ StepBound SoilWaterCoupledOf<D>::stable_step(const Particles& s) const {
 }
 
 template <int D>
+terms::MixtureOf<D> SoilWaterCoupledOf<D>::mixture(Particles& s) {
+  return {s,     water_, soil_, cross_, phase_, water_mask_, soil_mask_, wall_mask_, nloc_, rho_w_,
+          m_s_,  rho_s_, v_seen_, c_,   drho_,  acc_,        g_,         has_water_};
+}
+
+template <int D>
 void SoilWaterCoupledOf<D>::update_densities(Particles& s, double dt) {
   const int n = s.size();
   drho_.assign(n, 0.0);
-  // Continuity in the volume form: d rho_i/dt = rho_i sum_j V_j (v_i - v_j) . grad W_ij, V_j
-  // the mixture volume of j as its own phase sees it (walls: as water, as soil).
-#pragma omp parallel for schedule(static) if (run_parallel(n))
-  for (int i = 0; i < n; ++i) {
-    if (phase_[i] == kWall) continue;
-    const bool water = phase_[i] == kWater;
-    const neighbors::PairListOf<V>& pl = water ? water_ : soil_;
-    const std::vector<V>& v = water ? s.v : v_seen_;
-    double sum = 0.0;
-    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
-      const int j = pl.j[k];
-      const double Vj = water ? s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j])
-                              : m_s_[j] / rho_s_[j];
-      sum += Vj * dot(v[i] - v[j], pl.gradW[k]);
-    }
-    drho_[i] = s.rho[i] * sum;
-  }
-  if (p_.density_diffusion > 0) {
-    // delta-SPH (Molteni and Colagrossi 2009) on the water's intrinsic density, the partial
-    // density taking its share n of it; inside the soil its volumes m / rho_w are n times the
-    // mixture's, so the term is n times weaker there.
-    const physics::DensityDiffusionOf<D> dd{p_.density_diffusion, h_, eos_.c0, p_.density, g_};
-    diffusion_.assign(n, 0.0);
-    physics::add_density_diffusion(dd, s, water_, rho_w_, diffusion_);
-    for (int i = 0; i < n; ++i)
-      if (phase_[i] == kWater) drho_[i] += nloc_[i] * diffusion_[i];
-  }
+  terms::MixtureOf<D> mx = mixture(s);
+  terms::apply_stage(terms_, terms::Stage::DensityRate, mx);
   for (int i = 0; i < n; ++i)
     if (phase_[i] != kWall) s.rho[i] += dt * drho_[i];
 }
@@ -345,63 +321,10 @@ void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
 template <int D>
 void SoilWaterCoupledOf<D>::accelerations(Particles& s) {
   const int n = s.size();
-  // Water pressure (6.2) from the intrinsic density; the walls' pressure from the water.
-  for (int i = 0; i < n; ++i)
-    if (phase_[i] == kWater) s.p[i] = physics::tait_pressure(eos_, rho_w_[i]);
-  physics::wall_pressure(s, water_, eos_, g_, s.p, rho_w_);
-  // The walls' effective stress from the soil next to them, carried along the buoyant weight.
-  const V g_soil = has_water_ ? g_ * (1.0 - p_.density / p_.soil_density) : g_;
-  // The head gradient's seepage force on the skeleton, gamma_w i per unit volume, per unit
-  // of its partial density: carried by the walls as shear.
-  const V seepage = head_water_ * (p_.density / rho_soil_wall_);
-  physics::extrapolate_wall_stress(s, soil_, rho_s_, g_soil, wall_mask_, seepage);
-
+  terms::MixtureOf<D> mx = mixture(s);
+  terms::apply_stage(terms_, terms::Stage::State, mx);
   acc_.assign(n, V{});
-  // Each row reads the pressure of water and wall neighbours only, so a soil particle's pore
-  // pressure can be written in place.
-#pragma omp parallel for schedule(static) if (run_parallel(n))
-  for (int i = 0; i < n; ++i) {
-    if (phase_[i] == kWater) {
-      // -grad p / rho_w, the volume form sum_j V_j (p_i + p_j) grad W: V_j of a water
-      // particle is its mixture volume m / (n rho_w), so the form holds across the soil's edge.
-      V a;
-      for (int k = water_.offset[i]; k < water_.offset[i + 1]; ++k) {
-        const int j = water_.j[k];
-        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
-        a -= water_.gradW[k] * (Vj * (s.p[i] + s.p[j]));
-      }
-      acc_[i] = a / rho_w_[i] + head_water_;
-    } else if (phase_[i] == kSoil) {
-      // Pore pressure at the soil particle (Shepard average of the water and the walls around
-      // it) and its gradient, in the difference form that a uniform pressure leaves at zero.
-      double sw = 0.0, sp = 0.0;
-      auto each_water = [&](auto&& f) {
-        for (int k = cross_.offset[i]; k < cross_.offset[i + 1]; ++k) f(cross_, k);
-        for (int k = soil_.offset[i]; k < soil_.offset[i + 1]; ++k)
-          if (phase_[soil_.j[k]] == kWall) f(soil_, k);
-      };
-      each_water([&](const neighbors::PairListOf<V>& pl, int k) {
-        const int j = pl.j[k];
-        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
-        sw += Vj * pl.W[k];
-        sp += Vj * pl.W[k] * s.p[j];
-      });
-      const double pbar = sw > 0 ? sp / sw : 0.0;
-      V grad;
-      each_water([&](const neighbors::PairListOf<V>& pl, int k) {
-        const int j = pl.j[k];
-        const double Vj = s.m[j] / (phase_[j] == kWall ? rho_w_[j] : s.rho[j]);
-        grad += pl.gradW[k] * (Vj * (s.p[j] - pbar));
-      });
-      s.p[i] = pbar;
-      acc_[i] = grad * (-1.0 / p_.soil_density) + head_soil_;
-    }
-  }
-  physics::add_stress_divergence(soil_, m_s_, rho_s_, s.stress, soil_mask_, acc_);
-  if (av_soil_.a > 0 || av_soil_.b > 0)
-    physics::add_monaghan_viscosity(av_soil_, soil_, m_s_, rho_s_, v_seen_, c_, soil_mask_, acc_);
-  if (av_water_.a > 0)
-    physics::add_monaghan_viscosity(av_water_, water_, s.m, rho_w_, s.v, c_, water_mask_, acc_);
+  terms::apply_stage(terms_, terms::Stage::Force, mx);
   double amax = 0.0;
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWall) continue;

@@ -41,6 +41,7 @@
 #include "sph/physics/linear_elastic.h"
 #include "sph/physics/stress3.h"
 #include "sph/schemes/scheme.h"
+#include "sph/terms/mixture_term.h"
 
 namespace sph::schemes {
 
@@ -69,6 +70,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   void build_pairs(const Particles& s);
   // Porosity at the water particles, intrinsic densities, the walls as each phase sees them.
   void phase_views(const Particles& s);
+  // The views the terms read (terms/mixture_term.h).
+  terms::MixtureOf<D> mixture(Particles& s);
   void update_densities(Particles& s, double dt);
   void update_soil_stress(Particles& s, double dt);
   void accelerations(Particles& s);
@@ -109,7 +112,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)
-  std::vector<double> c_, drho_, volume_, inverse_mass_, diffusion_;
+  std::vector<double> c_, drho_, volume_, inverse_mass_;
   std::vector<double> soil_scale_;   // soil layers: (n_p / n)^2 k / k_p at the soil particles
   std::vector<double> drag_scale_;   // soil layers: the drag factor at each point
   bool has_water_ = false;      // any water particle (else the soil's walls take its dry weight)
@@ -117,6 +120,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   std::vector<physics::VelocityGradientOf<D>> L_;
   std::vector<V> gauge_force_;
   physics::BiotDragWork<V> drag_work_;
+  terms::MixtureTermListOf<D> terms_;
 };
 
 using SoilWaterCoupled = SoilWaterCoupledOf<2>;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <string>
 
+#include "../support/saturated_block.h"
 #include "sph/geometry/discretize.h"
 #include "sph/io/scene_file.h"
 #include "sph/model/build_scheme.h"
@@ -14,24 +15,8 @@
 
 namespace {
 
-struct Built {
-  sph::Parameters p;
-  sph::ParticleSet s;
-};
-
-// A saturated block, water and soil on the same lattice, in a box; `extra` adds scene lines.
-Built saturated_block(const std::string& extra) {
-  const std::string text =
-      "mode soil-water\ndensity 1000\nsoil_density 2650\nporosity 0.4\npermeability 1e-4\n"
-      "young 1e7\npoisson 0.3\nspacing 0.01\nsteps 1\ndt 1e-5\ngravity 0 -9.8\n" + extra +
-      "\nboundary box layers 3\n 0 0.2\n 0 0\n 0.2 0\n 0.2 0.2\nend\n"
-      "material 1 water\n 0 0\n 0.1 0\n 0.1 0.1\n 0 0.1\nend\n"
-      "material 2 sand\n 0 0\n 0.1 0\n 0.1 0.1\n 0 0.1\nend\n";
-  sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", text));
-  Built b{d.params, d.particles};
-  sph::model::initial_state(b.s, b.p);
-  return b;
-}
+using Built = sph::testing::SoilWaterBlock;
+using sph::testing::saturated_block;
 
 // 0.4 h / (c + |v|) at rest.
 double cfl(const Built& b, double c) { return 0.4 * b.p.smoothing_length / c; }
