@@ -162,15 +162,24 @@ long substeps_for(double interval, const schemes::StepBound& b, long taken, doub
   return n;
 }
 
-// Warns (on opt.warn) when the particle pairing of a solid run first exceeds the bound and each
-// time it doubles; with STOPWARN 1 the warning stops the run.
+// Counts and prints a warning (on opt.warn); with STOPWARN 1 the warning stops the run.
+void warn(const Parameters& p, const RunOptions& opt, long step, double time, RunSummary& sum,
+          const std::string& what) {
+  ++sum.warnings;
+  if (p.stop_on_warning) throw NumericalError(step, time, -1, what + " [STOPWARN 1]");
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "warning: step %ld (t = %.4g s): ", step, time);
+  if (opt.warn) *opt.warn << opt.caller << ": " << buf << what << "\n" << std::flush;
+}
+
+// Warns when the particle pairing of a solid run first exceeds the bound and each time it
+// doubles.
 void health_check(const ParticleSet& s, const Parameters& p, const RunOptions& opt, long step,
                   double time, RunSummary& sum, double& last_warned) {
   const Pairing pr = particle_pairing(s, p.spacing);
   const double f = pr.fraction();
   if (f <= kPairingWarnFraction || f < 2.0 * last_warned) return;
   last_warned = f;
-  ++sum.warnings;
   char what[400];
   std::snprintf(what, sizeof what,
                 "%.1f %% of the material particles (%d) have a neighbour closer than dx/2, "
@@ -178,10 +187,18 @@ void health_check(const ParticleSet& s, const Parameters& p, const RunOptions& o
                 "are not to be trusted (raise artificial_stress, 0.3-1.0, Monaghan 2000, or set "
                 "gradient_correction 1)",
                 100.0 * f, pr.paired, pr.centre.x, pr.centre.y);
-  if (p.stop_on_warning) throw NumericalError(step, time, -1, std::string(what) + " [STOPWARN 1]");
-  char buf[480];
-  std::snprintf(buf, sizeof buf, "warning: step %ld (t = %.4g s): %s", step, time, what);
-  if (opt.warn) *opt.warn << opt.caller << ": " << buf << "\n" << std::flush;
+  warn(p, opt, step, time, sum, what);
+}
+
+// Warns when the scheme's own health level first exceeds 1 and each time it doubles.
+template <int D>
+void scheme_health_check(const schemes::SchemeOf<D>& scheme, const ParticleSetOf<D>& s,
+                         const Parameters& p, const RunOptions& opt, long step, double time,
+                         RunSummary& sum, double& last_level) {
+  const schemes::Health h = scheme.health(s);
+  if (h.level <= 1.0 || h.level < 2.0 * last_level) return;
+  last_level = h.level;
+  warn(p, opt, step, time, sum, h.what);
 }
 
 template <int D>
@@ -311,6 +328,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   std::vector<char> gone;
   std::string stop_note;
   double last_warned = 0.0;  // pairing fraction of the last warning
+  double last_level = 0.0;   // the scheme's health level at its last warning
   try {
     for (long k = 1; k <= p.steps; ++k) {
       const schemes::StepBound bound = scheme->stable_step(s);
@@ -414,6 +432,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         if constexpr (D == 2)
           if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
         write_output();
+        scheme_health_check(*scheme, s, p, opt, step, time, sum, last_level);
         if (force && force_time > 0) {
           for (V& f : force_sum) f = f / force_time;
           force->write(step, time, force_sum);

@@ -23,6 +23,14 @@ struct StepBound {
   const char* limit = "none";
 };
 
+// A scheme's own measure of its health at an output frame: level 0 is sound, above 1 the run
+// warns (run/run: when it first passes 1 and each time it doubles; STOPWARN 1 stops), with
+// `what` naming the measure, where and what not to trust.
+struct Health {
+  double level = 0.0;
+  std::string what;
+};
+
 // A number as the term lists print it (terms/term.h).
 using terms::term_number;
 
@@ -43,6 +51,8 @@ class SchemeOf {
   // Called before a frame is written: fields only the output reads (e.g. a free-surface flag
   // that no term uses) are set here rather than every step.
   virtual void prepare_output(Particles&) {}
+  // The scheme's health at an output frame (after prepare_output); sound by default.
+  virtual Health health(const Particles&) const { return {}; }
   // The force the material exerted on each gauge in the last step [N/m], gauge k at k-1.
   virtual const std::vector<Vec<D>>& gauge_forces() const = 0;
 };

@@ -449,6 +449,31 @@ void SoilWaterCoupledOf<D>::prepare_output(Particles& s) {
   }
 }
 
+template <int D>
+Health SoilWaterCoupledOf<D>::health(const Particles& s) const {
+  constexpr double kWarnDeviation = 0.05;
+  double worst = 0.0;
+  int at = -1;
+  for (int i = 0; i < s.size(); ++i) {
+    if (phase_[i] != kWater || i >= static_cast<int>(rho_w_.size())) continue;
+    const double e = std::abs(rho_w_[i] / p_.density - 1.0);
+    if (e > worst) worst = e, at = i;
+  }
+  Health h;
+  h.level = worst / kWarnDeviation;
+  if (at >= 0 && h.level > 1.0) {
+    std::ostringstream os;
+    os << "the water's intrinsic density is " << 100.0 * worst << " % off rho_w at particle "
+       << s.id[at] << " (x = " << s.x[at].x << ", " << (D == 2 ? "y" : "z") << " = "
+       << s.x[at][D - 1] << " m), where a sound run keeps it within about 1 %: either c0 = "
+       << eos_.c0 << " m/s is too low for the water's depth and flow (sound_speed at least 10 "
+       << "times the larger of sqrt(g H) and the largest speed), or the water runs away there; "
+          "the pressures and flows near it are not to be trusted";
+    h.what = os.str();
+  }
+  return h;
+}
+
 template class SoilWaterCoupledOf<2>;
 template class SoilWaterCoupledOf<3>;
 

@@ -61,6 +61,9 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   void prepare_output(Particles& s) override;
+  // The water's largest compression or expansion |rho / n - rho_w| / rho_w against 5 %: a
+  // weakly compressible water that is sound stays within about 1 % (c0 ten times the flow).
+  Health health(const Particles& s) const override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
   // The drag coefficient n^2 rho_w g / k [kg/(m3 s)].

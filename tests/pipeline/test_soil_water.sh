@@ -98,6 +98,10 @@ awk '$1 == "effective_stress_rms" && !($4 <= 0.02) {print "layers at rest: effec
 run_scene "$B" "$S/data/darcy-seepage/scene.txt" "$W/darcy" || fail "darcy: $(tail -1 "$W/darcy/dlsph.log")"
 "$B/validate_liquefaction" darcy "$W/darcy" --max-error 0.02 | tail -3 | tee "$W/darcy.txt"
 awk '$1 == "soil_shear_rms" && $4 > 0.10 {print "darcy: soil shear more than 10 % off"; exit 1}' "$W/darcy.txt"
+# The validated runs do not trip the health check (the water's intrinsic density within 5 %).
+for d in rest restdp drag terz darcy; do
+  grep -q "warnings 0" "$W/$d/dlsph.log" || fail "$d warns: $(grep -m1 warning "$W/$d/dlsph.log")"
+done
 
 for t in soil-top:2 pore-water-bottom:1; do
   id=$(awk -v l="${t%%:*}" '$2 == "TRACK" && $3 == l {print $1}' "$W/terz/2.dat")

@@ -8,6 +8,7 @@
 # k = 1e-7 m/s is in test_soil_water.sh. A stiff skeleton (E = 1 GPa) sub-steps by itself
 # (20 sub-steps of DT = 1e-4 s). The layer without its water and the water without its layer
 # run and stay still; porosity beyond [0.02, 0.98] is refused, naming PORO and the range.
+# Water too soft for its depth trips the health check (a warning, and a stop with STOPWARN 1).
 set -eu
 B=$1; S=$2
 . "$S/bench/common.sh"
@@ -44,6 +45,20 @@ for c in dry wet; do
   v=$(summary_field "$W/$c" "max velocity")
   awk -v v="$v" 'BEGIN {exit !(v < 0.017)}' || fail "$c: max velocity $v m/s (1 % of sqrt(g H) is 0.017)"
   echo "$c: max velocity $v m/s"
+done
+
+# The health check (docs/physics.md): water too soft for its depth (c0 = 3 m/s, the layer's
+# water compressed by 18 %) warns, naming the intrinsic density, and stops with STOPWARN 1; the
+# extremes above stay quiet.
+run_scene "$B" "$SCENE" "$W/soft" sound_speed=3 steps=200 output_every=100 || fail "soft water: $(tail -1 "$W/soft/dlsph.log")"
+grep -q "warning: step .*intrinsic density is .* off rho_w" "$W/soft/dlsph.log" || fail "soft water: no warning"
+grep -q "warnings [1-9]" "$W/soft/dlsph.log" || fail "soft water: the summary does not count the warning"
+if run_scene "$B" "$SCENE" "$W/softstop" sound_speed=3 steps=200 output_every=100 stop_on_warning=1; then
+  fail "soft water: stop_on_warning 1 did not stop the run"
+fi
+grep -q "stopped: step .*intrinsic density.*STOPWARN 1" "$W/softstop/dlsph.log" || fail "soft water: the stop does not name the cause"
+for d in permeability-1e-1 porosity-0.02 young-1e3 young-1e9 dry wet; do
+  grep -q "warnings 0" "$W/$d/dlsph.log" || fail "$d warns: $(grep -m1 warning "$W/$d/dlsph.log")"
 done
 
 cp "$SCENE" "$W/bad.txt"; set_key "$W/bad.txt" porosity 0.01

@@ -64,3 +64,25 @@ TEST(SoilWaterCoupled, WithoutDecayTheModulusBoundsTheStepWhateverTheStrain) {
     if (!b.s.is_boundary(i) && b.s.pmat[i] == 2) b.s.stress.plastic_strain[i] = 0.1;
   EXPECT_EQ(scheme->stable_step(b.s).dt, at_rest.dt);
 }
+
+// The scheme's health: the water's intrinsic density at fc's start is within 1 % (level below
+// 1); compressed by 10 % at one particle the run warns (level 2), naming that particle.
+TEST(SoilWaterCoupled, HealthNamesRunawayWater) {
+  Built b = saturated_block("");
+  auto scheme = sph::model::build_scheme(b.p);
+  scheme->prepare(b.s, 0.0);
+  const sph::schemes::Health sound = scheme->health(b.s);
+  EXPECT_LT(sound.level, 0.2);
+  EXPECT_TRUE(sound.what.empty());
+  int water = -1;
+  for (int i = 0; i < b.s.size() && water < 0; ++i)
+    if (!b.s.is_boundary(i) && b.s.pmat[i] == 1 && b.s.x[i].y > 0.05) water = i;
+  ASSERT_GE(water, 0);
+  b.s.rho[water] *= 1.1;
+  scheme->prepare(b.s, 0.0);
+  const sph::schemes::Health bad = scheme->health(b.s);
+  EXPECT_GT(bad.level, 1.8);
+  EXPECT_LT(bad.level, 2.2);
+  EXPECT_NE(bad.what.find("intrinsic density"), std::string::npos) << bad.what;
+  EXPECT_NE(bad.what.find("particle " + std::to_string(b.s.id[water])), std::string::npos) << bad.what;
+}
