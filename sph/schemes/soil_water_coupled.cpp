@@ -38,17 +38,12 @@ SoilWaterCoupledOf<D>::SoilWaterCoupledOf(const Parameters& p, const kernels::Ke
                      "force gauges are not measured in the soil-water mode yet; remove them");
   eos_ = {p.density, p.sound_speed, p.tait_gamma};
   elastic_ = physics::elastic_moduli(p.young, p.poisson);
-  // An option of the soil phase: Drucker-Prager on the effective stress (PHI, COHESION, PSI,
-  // TCUT), so that a liquefied soil (sigma' = 0, no strength) regains its strength as its
-  // excess pore pressure drains.
-  plastic_ = p.friction_angle > 0 || p.cohesion > 0;
-  if (plastic_) {
-    try {
-      dp_ = physics::make_drucker_prager(p.young, p.poisson, p.friction_angle, p.cohesion,
-                                         p.dilatancy_angle, p.tension_cutoff);
-    } catch (const std::invalid_argument& e) {
-      throw InputError({"2.dat", 0, "PHI"}, e.what());
-    }
+  // The skeleton's law (terms/decaying_elastic_law.h): elastic with the modulus decay, and
+  // Drucker-Prager on the effective stress as an option.
+  try {
+    law_ = terms::make_constitutive_law<D>(p);
+  } catch (const std::invalid_argument& e) {
+    throw InputError({"2.dat", 0, "PHI"}, e.what());
   }
   av_soil_ = {p.av_alpha, p.av_beta, p.av_eps, h_};
   av_water_ = {p.artificial_viscosity, 0.0, 0.01, h_};
@@ -83,17 +78,7 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
       "phases: water (material 1) and soil (material 2), overlapping; pair lists water-water, "
       "soil-soil, water-soil"};
   for (const auto& term : terms_) t.push_back(terms::term_line(*term));
-  t.push_back(
-      "soil: elastic, E " + term_number(p_.young) + " Pa, nu " + term_number(p_.poisson) +
-      " (6.3-6.5)" +
-      (gamma_ref_ > 0 ? ", decaying as E / (1 + gamma / " + term_number(gamma_ref_) +
-                            ") (Hardin and Drnevich 1972)"
-                      : std::string()) +
-      (plastic_ ? ", Drucker-Prager on the effective stress (2.86-2.91), phi " +
-                      term_number(p_.friction_angle) + " deg, c " + term_number(p_.cohesion) +
-                      " Pa, psi " + term_number(p_.dilatancy_angle) + " deg"
-                : std::string()) +
-      ", Jaumann rate");
+  t.push_back(law_->describe());
   t.push_back("walls present the soil a velocity mirrored about the prescribed one in each fixed "
               "direction (Adami et al. 2012), the soil's average in each free one");
   t.push_back("drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) +
@@ -195,6 +180,8 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
                            std::to_string(s.pmat[i]) +
                            ": the soil-water mode has 1 (water) and 2, 3, ... (soil)");
   }
+  not_soil_.resize(n);
+  for (int i = 0; i < n; ++i) not_soil_[i] = !soil_mask_[i];
   // A wall particle weighs a water particle of the lattice (fc); the soil sees it as one of
   // its own, of the skeleton's lattice mass and partial density.
   m_soil_wall_ = walls ? wall_mass * rho_soil_wall_ / p_.density : 0.0;
@@ -288,34 +275,8 @@ void SoilWaterCoupledOf<D>::update_densities(Particles& s, double dt) {
 
 template <int D>
 void SoilWaterCoupledOf<D>::update_soil_stress(Particles& s, double dt) {
-  const int n = s.size();
   physics::velocity_gradient(soil_, m_s_, rho_s_, v_seen_, wall_mask_, L_);
-  StressFields& st = s.stress;
-#pragma omp parallel for schedule(static) if (run_parallel(n))
-  for (int i = 0; i < n; ++i) {
-    if (phase_[i] != kSoil) continue;
-    const Stress s0 = physics::stress_at<D>(st, i);
-    // The modulus of the strain reached so far (Hardin and Drnevich 1972; the secant modulus of
-    // the hyperbolic law, used as the increment's modulus).
-    const physics::ElasticModuli el =
-        gamma_ref_ > 0
-            ? physics::elastic_moduli(p_.young / (1.0 + st.plastic_strain[i] / gamma_ref_), p_.poisson)
-            : elastic_;
-    Stress s1 = physics::jaumann_step(s0, L_[i], dt, physics::RotationScheme::Strang,
-                                      [&](const Stress& a, const Strain& de) {
-                                        if (!plastic_) return physics::linear_elastic_update(el, a, de);
-                                        physics::DruckerPrager m = dp_;
-                                        m.elastic = el;
-                                        return physics::drucker_prager_update(m, a, de).stress;
-                                      });
-    if (!physics::finite(s1)) s1 = s0;
-    physics::store_stress(st, i, s1);
-    const Strain de = physics::strain_rate(L_[i]) * dt;
-    physics::add_strain(st, i, de);
-    // Accumulated shear strain (engineering, sqrt(2 e:e) of the deviatoric increment): the
-    // decay's gamma, written as epsp.
-    st.plastic_strain[i] += std::sqrt(2.0 * physics::contract(physics::strain_deviator(de)));
-  }
+  law_->update(s.stress, L_, not_soil_, dt, physics::RotationScheme::Strang);
 }
 
 template <int D>

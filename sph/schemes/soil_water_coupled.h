@@ -25,6 +25,7 @@
 // drag acts between the two phases' Shepard averages at the soil points, so phases moving
 // together feel none; its impulses sum to zero (momentum to round-off), and no permeability
 // bounds the step: at k -> 0 the phases move together, as they should.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,12 +36,12 @@
 #include "sph/physics/artificial_viscosity_monaghan.h"
 #include "sph/physics/body_force.h"
 #include "sph/physics/drag_biot.h"
-#include "sph/physics/drucker_prager.h"
 #include "sph/physics/equation_of_state_tait.h"
 #include "sph/physics/jaumann_rate.h"
 #include "sph/physics/linear_elastic.h"
 #include "sph/physics/stress3.h"
 #include "sph/schemes/scheme.h"
+#include "sph/terms/constitutive_law.h"
 #include "sph/terms/mixture_term.h"
 
 namespace sph::schemes {
@@ -94,8 +95,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   physics::BodyForceOf<D> body_;
   physics::TaitEOS eos_;
   physics::ElasticModuli elastic_;
-  bool plastic_ = false;        // the skeleton yields by Drucker-Prager on the effective stress
-  physics::DruckerPrager dp_;
+  std::unique_ptr<terms::ConstitutiveLawOf<D>> law_;   // the skeleton's
   physics::MonaghanViscosity av_soil_, av_water_;
   double drag_ = 0.0;           // n^2 rho_w g / k
   V head_water_, head_soil_;    // the head gradient's pull per unit mass of each phase
@@ -111,7 +111,7 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   // Pair (i, j) by the phases (0 wall, 1 water, 2 soil): list 0 water_, 1 soil_, 2 cross_.
   neighbors::PairSplit split_{&phase_, 3, {-1, 0, 1, 0, 0, 2, 1, 2, 1}};
   std::vector<char> phase_;     // 0 wall, 1 water, 2 soil
-  std::vector<char> water_mask_, soil_mask_, wall_mask_;
+  std::vector<char> water_mask_, soil_mask_, wall_mask_, not_soil_;
   std::vector<double> nloc_;    // porosity at water particles (1 elsewhere)
   std::vector<double> rho_w_;   // water view: intrinsic density of water, the walls' Tait density
   std::vector<double> m_s_, rho_s_;   // soil view: masses and partial densities (walls soil-like)

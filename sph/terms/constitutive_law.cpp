@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sph/terms/cam_clay_law.h"
+#include "sph/terms/decaying_elastic_law.h"
 #include "sph/terms/drucker_prager_law.h"
 #include "sph/terms/linear_elastic_law.h"
 
@@ -22,6 +23,7 @@ std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p)
     case Mode::Elastic: return std::make_unique<LinearElasticLawOf<D>>(p.young, p.poisson, p.density);
     case Mode::DruckerPrager: return std::make_unique<DruckerPragerLawOf<D>>(p);
     case Mode::CamClay: return std::make_unique<CamClayLawOf<D>>(p);
+    case Mode::SoilWater: return std::make_unique<DecayingElasticLawOf<D>>(p);
     default: break;
   }
   throw std::logic_error(std::string("no constitutive law for mode ") + mode_name(p.mode));

@@ -2,8 +2,9 @@
 // A constitutive law as a unit: chosen once for a run, it updates the stress of the whole
 // solid phase in one call (one loop, no per-particle dispatch) and gives the elastic wave
 // speed the time step and the artificial viscosity read. Each law is one file
-// (linear_elastic_law, drucker_prager_law, cam_clay_law) over the pointwise update of
-// physics/; make_constitutive_law is the registration list (one line per law).
+// (linear_elastic_law, drucker_prager_law, cam_clay_law, decaying_elastic_law) over the
+// pointwise update of physics/; make_constitutive_law is the registration list (one line per
+// law).
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,8 +36,9 @@ class ConstitutiveLawOf {
   virtual bool wave_speed_varies() const { return false; }
 };
 
-// The law of an elasto-plastic mode (EP = 1, 2, 3) with the constants of p. Throws
-// std::invalid_argument when they do not make a valid law.
+// The law of an elasto-plastic mode (EP = 1, 2, 3), or of the soil-water mode's skeleton
+// (decaying_elastic_law), with the constants of p. Throws std::invalid_argument when they do
+// not make a valid law.
 template <int D>
 std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p);
 

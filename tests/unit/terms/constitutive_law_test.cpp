@@ -139,3 +139,56 @@ TEST(ConstitutiveLaw, WaveSpeedOfTheStiffness) {
   EXPECT_LT(c[0], c[2]);   // sxx -2e4 at 0, -2.2e4 at 2
   EXPECT_THROW(sph::terms::make_constitutive_law<2>(material(sph::Mode::Water)), std::logic_error);
 }
+
+// The soil-water skeleton: elastic at the modulus its accumulated shear strain has decayed to
+// (E / (1 + gamma / gamma_r)), gamma growing by the deviatoric increment; Drucker-Prager on top
+// when the scene gives a friction angle; the wave speed follows the decay.
+TEST(ConstitutiveLaw, TheSkeletonDecaysWithItsShearStrain) {
+  using sph::physics::RotationScheme;
+  const int n = 20;
+  const double dt = 1e-3;
+  for (double phi : {0.0, 30.0}) {
+    sph::Parameters p = material(sph::Mode::SoilWater);
+    p.friction_angle = phi;
+    p.cohesion = phi > 0 ? 1e3 : 0.0;
+    p.shear_strain_reference = 1e-3;
+    const auto law = sph::terms::make_constitutive_law<2>(p);
+    EXPECT_NE(law->describe().find("Hardin and Drnevich"), std::string::npos) << law->describe();
+    EXPECT_EQ(law->describe().find("Drucker-Prager") != std::string::npos, phi > 0);
+    sph::ParticleSet s = phase(sph::Mode::DruckerPrager, n);
+    for (int i = 0; i < n; ++i) {
+      s.stress.plastic_strain[i] = 1e-4 * i;   // gamma 0 .. 1.9e-3
+      s.pmat[i] = 2;                           // soil
+    }
+    const sph::ParticleSet before = s;
+    const std::vector<char> skip(n, 0);
+    const auto L = gradients(n);
+    law->update(s.stress, L, skip, dt, RotationScheme::Strang);
+    for (int i = 0; i < n; ++i) {
+      const double gamma = before.stress.plastic_strain[i];
+      const auto el = sph::physics::elastic_moduli(p.young / (1.0 + gamma / 1e-3), p.poisson);
+      auto dp = sph::physics::make_drucker_prager(p.young, p.poisson, 30.0, 1e3, 0.0, 0.0);
+      dp.elastic = el;
+      double dgamma = 0.0;
+      const sph::physics::Stress2 s1 = sph::physics::jaumann_step(
+          sph::physics::stress_at<2>(before.stress, i), L[i], dt, RotationScheme::Strang,
+          [&](const sph::physics::Stress2& a, const sph::physics::Strain2& de) {
+            dgamma = std::sqrt(2.0 * sph::physics::contract(sph::physics::strain_deviator(de)));
+            return phi > 0 ? sph::physics::drucker_prager_update(dp, a, de).stress
+                           : sph::physics::linear_elastic_update(el, a, de);
+          });
+      EXPECT_EQ(s.stress.sxx[i], s1.xx) << phi << " " << i;
+      EXPECT_EQ(s.stress.sxy[i], s1.xy) << phi << " " << i;
+      EXPECT_EQ(s.stress.plastic_strain[i], gamma + dgamma) << i;
+      EXPECT_GT(dgamma, 0.0);
+    }
+    // The wave speed follows the decay: the particle strained most is the slowest (gamma 1.9e-3:
+    // E / 2.9, the speed / 1.7).
+    EXPECT_TRUE(law->wave_speed_varies());
+    std::vector<double> c;
+    const double cmax = law->wave_speed(before, before.rho, c);
+    EXPECT_EQ(cmax, c[0]);
+    EXPECT_GT(c[0], 0.0);
+    EXPECT_LT(c[n - 1], 0.7 * c[0]);
+  }
+}
