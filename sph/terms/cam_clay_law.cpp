@@ -52,17 +52,11 @@ int CamClayLawOf<D>::update(StressFields& st, const std::vector<physics::Velocit
 template <int D>
 double CamClayLawOf<D>::wave_speed(const ParticleSetOf<D>& s, const std::vector<double>& rho,
                                    std::vector<double>& c) const {
-  const int n = s.size();
-  c.assign(n, 0.0);
-  double cmax = 0.0;
-  for (int i = 0; i < n; ++i) {
+  return state_wave_speed(s.size(), rho, c, [&](int i) {
     const physics::StressOf<D> st = physics::stress_at<D>(s.stress, i);
     const double K = physics::cam_clay_bulk_modulus(cc_, physics::pressure(st), s.stress.void_ratio[i]);
-    const physics::ElasticModuli el = physics::elastic_moduli_from_bulk(K, cc_.poisson);
-    c[i] = std::sqrt((el.K + 4.0 * el.G / 3.0) / rho[i]);
-    cmax = std::max(cmax, c[i]);
-  }
-  return cmax;
+    return physics::elastic_moduli_from_bulk(K, cc_.poisson);
+  });
 }
 
 template class CamClayLawOf<2>;

@@ -5,6 +5,8 @@
 // (linear_elastic_law, drucker_prager_law, cam_clay_law, decaying_elastic_law) over the
 // pointwise update of physics/; make_constitutive_law is the registration list (one line per
 // law).
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "sph/config/parameters.h"
 #include "sph/particles/particle_set.h"
 #include "sph/physics/jaumann_rate.h"
+#include "sph/physics/linear_elastic.h"
 #include "sph/physics/stress_fields.h"
 #include "sph/physics/velocity_gradient.h"
 
@@ -45,6 +48,21 @@ std::unique_ptr<ConstitutiveLawOf<D>> make_constitutive_law(const Parameters& p)
 // The wave speed of a law of constant stiffness: one speed sqrt((K + 4G/3) / rho0) for every
 // particle; returns it.
 double uniform_wave_speed(double K, double G, double rho0, int n, std::vector<double>& c);
+
+// The wave speed of a law whose stiffness follows the state: sqrt((K + 4G/3) / rho_i) with the
+// moduli `moduli_of(i)` of each particle into c; returns the largest.
+template <class ModuliOf>
+double state_wave_speed(int n, const std::vector<double>& rho, std::vector<double>& c,
+                        ModuliOf&& moduli_of) {
+  c.assign(n, 0.0);
+  double cmax = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const physics::ElasticModuli el = moduli_of(i);
+    c[i] = std::sqrt((el.K + 4.0 * el.G / 3.0) / rho[i]);
+    cmax = std::max(cmax, c[i]);
+  }
+  return cmax;
+}
 
 }  // namespace sph::terms
 

@@ -68,16 +68,7 @@ int DecayingElasticLawOf<D>::update(StressFields& st,
 template <int D>
 double DecayingElasticLawOf<D>::wave_speed(const ParticleSetOf<D>& s, const std::vector<double>& rho,
                                            std::vector<double>& c) const {
-  const int n = s.size();
-  c.assign(n, 0.0);
-  double largest = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (s.is_boundary(i) || !(rho[i] > 0)) continue;
-    const physics::ElasticModuli el = moduli(s.stress.plastic_strain[i]);
-    c[i] = std::sqrt((el.K + 4.0 * el.G / 3.0) / rho[i]);
-    largest = std::max(largest, c[i]);
-  }
-  return largest;
+  return state_wave_speed(s.size(), rho, c, [&](int i) { return moduli(s.stress.plastic_strain[i]); });
 }
 
 template class DecayingElasticLawOf<2>;

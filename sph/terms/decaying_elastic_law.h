@@ -22,7 +22,8 @@ class DecayingElasticLawOf : public ConstitutiveLawOf<D> {
   int update(StressFields& st, const std::vector<physics::VelocityGradientOf<D>>& L,
              const std::vector<char>& skip, double dt,
              physics::RotationScheme rotation) const override;
-  // The P-wave speed of each particle at its decayed modulus, over rho.
+  // The P-wave speed of each particle at its decayed modulus, over rho (walls included, as the
+  // solid scheme's rho gives them).
   double wave_speed(const ParticleSetOf<D>& s, const std::vector<double>& rho,
                     std::vector<double>& c) const override;
   bool wave_speed_varies() const override { return gamma_ref_ > 0; }
