@@ -99,8 +99,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   rho_eff_ = rho_star_;
   for (int i = 0; i < n; ++i)
     if (s.is_boundary(i)) rho_eff_[i] = rho0;
-  s.free_surface.assign(n, 0);
-  terms::apply_stage(terms_, ProjectionStage::FreeSurface, st);
+  terms::apply_stage(terms_, ProjectionStage::FreeSurface, st);   // sets every flag
   for (int i = 0; i < n; ++i)
     if (s.is_boundary(i)) s.free_surface[i] = 0;
 

@@ -17,6 +17,7 @@ ProjectionTermListOf<D> projection_terms(const Parameters& p, const kernels::Ker
   ProjectionTermListOf<D> t;
   auto add = [&](auto term) { t.push_back(std::move(term)); };
   add(std::make_unique<ProjectionViscosityOf<D>>(p, std::move(law), std::move(law_name)));
+  // The density criterion sets every particle's flag; the divergence one adds to it.
   add(std::make_unique<FreeSurfaceByDensityOf<D>>(p.density, p.free_surface_beta));
   if (p.free_surface_divr > 0) add(std::make_unique<FreeSurfaceByDivergenceOf<D>>(p.density, p.free_surface_divr));
   add(std::make_unique<PressureProjectionOf<D>>(p));
