@@ -22,12 +22,15 @@ namespace {
 constexpr double kTolerance = 1e-10;   // relative residual of the implicit velocities
 constexpr int kMaxIterations = 2000;
 // The relative modes that both interpolants smooth away (a checkerboard of seepage) are damped
-// through the points' own values at this rate per step: (1 - theta)^2 lambda dt.
-constexpr double kZeroModeDamping = 0.1;
+// through the points' own values at this rate per solve: (1 - theta)^2 lambda dt, dt the
+// solve's interval. The scheme solves once a step; until 2026-12-24 it solved twice, over half
+// steps at 0.1 each, and 0.2 over the whole step keeps that damping (and the results: the
+// embankment's runout to 0.02 %; at 0.1 it ran 1.7 % further, the smoothing left halved).
+constexpr double kZeroModeDamping = 0.2;
 // A kept factorisation is made again once a solve needs more iterations than this with it.
 constexpr int kRefactor = 6;
 // The factorisation pays for its triangular solves (about ten matrix products each) where the
-// drag is stiff: lambda dt above this (the embankment of 6.4: 25-25000; 6.2.3: 1.4-14).
+// drag is stiff: lambda dt above this (the embankment of 6.4: 50-50000; 6.2.3: 2.8-28).
 constexpr double kFactorFrom = 20.0;
 }  // namespace
 

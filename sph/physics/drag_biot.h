@@ -21,9 +21,10 @@
 //   600 Pa s in 6.2.3 at k = 1e-4 m/s, 7e7 Pa s in the embankment of 6.4 at k = 1e-6.
 // - With theta = 1 the relative modes that the averages smooth away (a checkerboard of
 //   seepage) would feel no drag. The own values' share 1 - theta damps them at the rate
-//   (1 - theta)^2 lambda dt = 0.1 per step, lambda the drag's relaxation rate; it leaves
-//   (1 - theta)^2 of the old smoothing viscosity, about 0.1 kappa h^2 n rho_w / (2 dt): the
-//   size of a weak artificial viscosity. theta = 0 where lambda dt <= 0.1.
+//   (1 - theta)^2 lambda dt = 0.2 per solve (dt the solve's interval, the step), lambda the
+//   drag's relaxation rate; it leaves (1 - theta)^2 of the old smoothing viscosity, about
+//   0.2 kappa h^2 n rho_w / (2 dt): the size of a weak artificial viscosity. theta = 0 where
+//   lambda dt <= 0.2.
 // - Shepard weights sum to one, so the forces sum to zero exactly: momentum is kept to
 //   round-off. A uniform relative velocity u feels C u per unit volume (Darcy), the kernel's
 //   truncation at floors and free surfaces cancelling in the normalised averages.
@@ -34,8 +35,8 @@
 // takes the impulse -dt (K u)_i. The preconditioner is the diagonal, or, in 2D where the drag
 // is stiff (lambda dt > 20), a sparse LDL^T factorisation of M + dt K made at some step and
 // kept while the solve needs at most 6 iterations with it (the matrix changes slowly as the
-// particles move): the embankment of 6.4 then takes 9 iterations a step instead of 682. The impulses sum to zero
-// whatever the residual. Backward Euler is stable at any step (for k -> 0 the phases move
+// particles move): the embankment of 6.4 then takes about 5 iterations a solve instead of
+// 340. The impulses sum to zero whatever the residual. Backward Euler is stable at any step (for k -> 0 the phases move
 // together), and "kick by the other forces, then drag" leaves a steady seepage at exactly
 // its Darcy value a / lambda: the pair-by-pair exponential used before gave
 // (a dt / 2) coth(lambda dt / 2) there, too fast by (lambda dt)^2 / 12 for small lambda dt

@@ -84,8 +84,9 @@ std::vector<std::string> SoilWaterCoupledOf<D>::terms() const {
   t.push_back("drag R = n^2 rho_w g / k (v_w - v_s) (6.6-6.7), n " + term_number(p_.porosity) +
               ", k " + term_number(p_.permeability) + " m/s" + soil_layers_text() +
               " between both phases' Shepard averages at every particle: backward Euler after "
-              "each half kick (conjugate gradients), momentum to round-off");
-  t.push_back("velocity Verlet (2.121-2.124)");
+              "each kick (conjugate gradients), momentum to round-off");
+  t.push_back("leapfrog (2.121-2.124 with the half kicks of consecutive steps as one): kick, "
+              "drag, drift");
   if (p_.head_gradient != 0)
     t.push_back("head gradient i " + term_number(p_.head_gradient) +
                 " along x: the pore-pressure gradient -rho_w g i on both phases");
@@ -210,8 +211,12 @@ void SoilWaterCoupledOf<D>::prepare(Particles& s, double time) {
   phase_views(s);
   physics::boundary_presented_velocity(s, soil_, rho_s_, s.v, v_prescribed_, v_seen_, true);
   accelerations(s);
+  // A fresh start holds v at t = 0 and kicks half a step first; a restart holds the half-step
+  // velocity and continues with the acceleration the unbroken run had (see SolidExplicit).
+  half_kick_ = true;
+  last_dt_ = 0.0;   // a restart takes the last step as long as its first
   if (static_cast<int>(s.a.size()) == n) {
-    // A restart continues with the acceleration the unbroken run had (see SolidExplicit).
+    half_kick_ = false;
     for (int i = 0; i < n; ++i)
       if (!wall_mask_[i]) acc_[i] = s.a[i];
   }
@@ -340,10 +345,21 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   if (static_cast<int>(acc_.size()) != n) throw std::logic_error("soil-water scheme: prepare first");
   g_ = body_.at(time + dt);
   time_ = time + dt;
+  // Leapfrog: the kick by all forces but the drag, then the drag over the same interval, then
+  // the drift with the velocity that both give (book 2.121-2.124 with the two half kicks of
+  // consecutive steps as one). One drag solve a step, and the drift runs at the Darcy velocity
+  // of a steady seepage exactly: v = (v + a dt) / (1 + lambda dt) has the fixed point a /
+  // lambda. The kick spans from the middle of the last step to the middle of this one, so a
+  // step that changes (sub-steps) kicks by the mean of the two.
+  const double kick = half_kick_ ? 0.5 * dt : 0.5 * (last_dt_ > 0 ? last_dt_ + dt : 2 * dt);
+  half_kick_ = false;
+  last_dt_ = dt;
   for (int i = 0; i < n; ++i)
-    if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
-  const physics::DragSolve first = apply_drag(s, 0.5 * dt, step, time);
-  drag_work_.stencils_valid = false;   // the particles move: the second solve makes its own
+    if (phase_[i] != kWall) s.v[i] += acc_[i] * kick;
+  const physics::DragSolve drag = apply_drag(s, kick, step, time);
+  report.solver_iterations = drag.iterations;
+  report.solver_residual = drag.residual;
+  drag_work_.stencils_valid = false;   // the particles move: the next solve makes its own
   for (int i = 0; i < n; ++i) {
     if (phase_[i] != kWall) {
       s.x[i] += s.v[i] * dt;
@@ -359,11 +375,6 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
   phase_views(s);   // the intrinsic densities of the new partial densities
   update_soil_stress(s, dt);
   accelerations(s);
-  for (int i = 0; i < n; ++i)
-    if (phase_[i] != kWall) s.v[i] += acc_[i] * (0.5 * dt);
-  const physics::DragSolve second = apply_drag(s, 0.5 * dt, step, time);
-  report.solver_iterations = first.iterations + second.iterations;
-  report.solver_residual = std::max(first.residual, second.residual);
   for (int i = 0; i < n; ++i) {
     if (phase_[i] == kWall) continue;
     if (!(std::isfinite(s.rho[i]) && finite(s.v[i]) && finite(acc_[i])))

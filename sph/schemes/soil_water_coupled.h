@@ -19,9 +19,11 @@
 // (1 outside the soil, the soil's n inside). The soil is the elastic law of eqs. 6.3-6.5
 // (plane strain in 2D, full tensors in 3D) on its partial density (1 - n) rho_s.
 //
-// Step: velocity Verlet for both phases (as the solid scheme), each half kick followed by the
-// drag over that half step, by backward Euler (physics/drag_biot.h): the kick's forces and
-// the drag balance exactly at a steady seepage, so the Darcy flux is right at any step. The
+// Step: leapfrog for both phases (velocity Verlet, 2.121-2.124, with the half kicks of two
+// consecutive steps as one; the velocities held are the half-step ones): the kick by all forces
+// but the drag, then the drag over the same interval by backward Euler (physics/drag_biot.h),
+// then the drift. The kick's forces and the drag balance exactly at a steady seepage, so the
+// drift runs at the Darcy flux at any step; one drag solve a step. The
 // drag acts between the two phases' Shepard averages at the soil points, so phases moving
 // together feel none; its impulses sum to zero (momentum to round-off), and no permeability
 // bounds the step: at k -> 0 the phases move together, as they should.
@@ -104,6 +106,8 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   double c_soil_ = 0.0;         // P-wave speed of the skeleton at its initial modulus [m/s]
   double n_min_ = 0.0, n_max_ = 0.0;   // the soil's least and largest porosity (layers)
   double max_acc_ = 0.0;
+  bool half_kick_ = true;       // the first step from t = 0 kicks by dt / 2 (leapfrog's start)
+  double last_dt_ = 0.0;        // the last step's dt: a kick spans half of it and half of this
   double time_ = 0.0;           // the time of the state (the last step's end)
   double m_soil_wall_ = 0.0, rho_soil_wall_ = 0.0;   // the walls as the soil sees them
   neighbors::VerletListOf<V> verlet_;

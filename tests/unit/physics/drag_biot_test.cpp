@@ -155,7 +155,7 @@ TEST(BiotDrag, PhasesMovingTogetherAreNotBrakedByTheKernelSmoothing) {
     ph::apply_biot_drag(cross, water, soil, phase, im, vol, C, lambda_dt, 1e-3, v, work);
     double worst = 0.0;
     for (int i = 0; i < n; ++i) worst = std::max(worst, norm(v[i] - v0[i]));
-    // Only the own values' share, (1 - theta)^2 lambda dt = 0.1, of the smoothing error.
+    // Only the own values' share, (1 - theta)^2 lambda dt = 0.2, of the smoothing error.
     EXPECT_LT(worst, 0.15 * smoothing) << "C " << C;
   }
   // A relative velocity, by contrast, is taken away.
