@@ -380,6 +380,9 @@ void SoilWaterCoupledOf<D>::advance(Particles& s, double dt, long step, double t
     if (!(std::isfinite(s.rho[i]) && finite(s.v[i]) && finite(acc_[i])))
       throw NumericalError(step, time + dt, s.id[i],
                            "non-finite density, velocity or acceleration in the soil-water scheme");
+    if (phase_[i] == kWater && norm(s.v[i]) > fastest_water_.speed) {
+      fastest_water_ = {norm(s.v[i]), s.id[i], time + dt, s.x[i]};
+    }
     if (phase_[i] == kWater && norm(s.v[i]) > 0.5 * eos_.c0) {
       std::ostringstream os;
       os << "water speed " << norm(s.v[i]) << " m/s is more than half the sound speed c0 = "
@@ -423,7 +426,7 @@ void SoilWaterCoupledOf<D>::prepare_output(Particles& s) {
 
 template <int D>
 Health SoilWaterCoupledOf<D>::health(const Particles& s) const {
-  constexpr double kWarnDeviation = 0.05;
+  constexpr double kWarnDeviation = 0.05, kWarnMach = 0.1;
   double worst = 0.0;
   int at = -1;
   for (int i = 0; i < s.size(); ++i) {
@@ -433,6 +436,25 @@ Health SoilWaterCoupledOf<D>::health(const Particles& s) const {
   }
   Health h;
   h.level = worst / kWarnDeviation;
+  // The water's largest speed so far, of every step, against c0 / 10: the weakly compressible
+  // water's density error grows as (|v| / c0)^2, and every sound run of chapter 6 stays below
+  // 0.05 c0 (the embankment 0.046, 6.2.3 0.024, the validations below 0.002). A particle that
+  // runs away between two frames shows here though its density is back near rho_w at the
+  // frame.
+  const double speed_level = fastest_water_.speed / (kWarnMach * eos_.c0);
+  if (speed_level > h.level && speed_level > 1.0) {
+    std::ostringstream os;
+    os << "a water particle reached " << fastest_water_.speed << " m/s, "
+       << 100.0 * fastest_water_.speed / eos_.c0 << " % of the sound speed c0 = " << eos_.c0
+       << " m/s (particle " << fastest_water_.id << " at t = " << fastest_water_.time
+       << " s, x = " << fastest_water_.x.x << ", " << (D == 2 ? "y" : "z") << " = "
+       << fastest_water_.x[D - 1] << " m), where the weakly compressible water needs speeds "
+       << "below c0 / 10: either sound_speed is too low for the flow, or the water runs away "
+          "there; the pressures and flows near it are not to be trusted";
+    h.level = speed_level;
+    h.what = os.str();
+    return h;
+  }
   if (at >= 0 && h.level > 1.0) {
     std::ostringstream os;
     os << "the water's intrinsic density is " << 100.0 * worst << " % off rho_w at particle "

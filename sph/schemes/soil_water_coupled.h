@@ -57,15 +57,16 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   using Strain = physics::StrainOf<D>;
   SoilWaterCoupledOf(const Parameters& p, const kernels::Kernel<D>& kernel);
   std::string name() const override {
-    return "soil-water coupled (6.1.4): Tait water, elastic soil, Biot drag, velocity Verlet";
+    return "soil-water coupled (6.1.4): Tait water, elastic soil, Biot drag, leapfrog";
   }
   std::vector<std::string> terms() const override;
   void prepare(Particles& s, double time) override;
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   void prepare_output(Particles& s) override;
-  // The water's largest compression or expansion |rho / n - rho_w| / rho_w against 5 %: a
-  // weakly compressible water that is sound stays within about 1 % (c0 ten times the flow).
+  // The water's largest compression or expansion |rho / n - rho_w| / rho_w against 5 %, and its
+  // largest speed of the run so far against c0 / 10: a weakly compressible water that is
+  // sound stays within about 1 % and below c0 / 20.
   Health health(const Particles& s) const override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
 
@@ -106,6 +107,13 @@ class SoilWaterCoupledOf : public SchemeOf<D> {
   double c_soil_ = 0.0;         // P-wave speed of the skeleton at its initial modulus [m/s]
   double n_min_ = 0.0, n_max_ = 0.0;   // the soil's least and largest porosity (layers)
   double max_acc_ = 0.0;
+  // The fastest water particle of the run so far (health()).
+  struct Fastest {
+    double speed = 0.0;
+    int id = 0;
+    double time = 0.0;
+    V x{};
+  } fastest_water_;
   bool half_kick_ = true;       // the first step from t = 0 kicks by dt / 2 (leapfrog's start)
   double last_dt_ = 0.0;        // the last step's dt: a kick spans half of it and half of this
   double time_ = 0.0;           // the time of the state (the last step's end)

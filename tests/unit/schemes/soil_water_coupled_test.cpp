@@ -86,3 +86,23 @@ TEST(SoilWaterCoupled, HealthNamesRunawayWater) {
   EXPECT_NE(bad.what.find("intrinsic density"), std::string::npos) << bad.what;
   EXPECT_NE(bad.what.find("particle " + std::to_string(b.s.id[water])), std::string::npos) << bad.what;
 }
+
+TEST(SoilWaterCoupled, HealthNamesAWaterParticleFasterThanATenthOfTheSoundSpeed) {
+  // One step with a pore water particle set moving at 0.2 c0: its density hardly changes in
+  // one step, but its speed is twice what a weakly compressible water allows.
+  const double c0 = 20.0;
+  Built b = saturated_block("sound_speed 20");
+  auto scheme = sph::model::build_scheme(b.p);
+  scheme->prepare(b.s, 0.0);
+  int water = -1;
+  for (int i = 0; i < b.s.size() && water < 0; ++i)
+    if (!b.s.is_boundary(i) && b.s.pmat[i] == 1 && b.s.x[i].y > 0.05) water = i;
+  ASSERT_GE(water, 0);
+  b.s.v[water].x = 0.2 * c0;
+  sph::schemes::StepReport report;
+  scheme->advance(b.s, 1e-6, 1, 0.0, report);
+  const sph::schemes::Health bad = scheme->health(b.s);
+  EXPECT_GT(bad.level, 1.5) << bad.what;
+  EXPECT_NE(bad.what.find("% of the sound speed"), std::string::npos) << bad.what;
+  EXPECT_NE(bad.what.find("particle " + std::to_string(b.s.id[water])), std::string::npos) << bad.what;
+}
