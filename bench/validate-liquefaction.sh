@@ -21,6 +21,18 @@ echo "== soil-water-drag: relative velocity against exp(-lambda t) (eqs. 6.6-6.7
 check_case "$V" soil-water-drag 0.02 "$B/validate_liquefaction" drag "$OUT/soil-water-drag"
 echo "== consolidation-terzaghi: settlement and isochrones against Terzaghi's series (0.05 <= T_v <= 1)"
 check_case "$V" consolidation-terzaghi 0.05 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi"
+echo "== consolidation-terzaghi at 2 cm and 0.5 cm (the scene is 1 cm): the error against the spacing, and the finest run stable"
+for sp in 0.02 0.005; do
+  d="$OUT/consolidation-terzaghi-dx$sp"
+  dtv=$(awk -v s="$sp" 'BEGIN{print 0.01 * s}')   # DT 1e-4 s at 1 cm, in proportion
+  nst=$(awk -v d="$dtv" 'BEGIN{printf "%d", 2.0 / d + 0.5}')
+  if ! run_scene "$B" "$ROOT/data/consolidation-terzaghi/scene.txt" "$d" spacing=$sp dt=$dtv \
+      steps=$nst output_every=$((nst / 80)) screen_every=$((nst / 4)) stop_on_warning=1; then
+    echo "   the run stopped: $(grep -m1 'stopped\|warning' "$d/dlsph.log")"
+    echo "   -> FAIL"; echo "FAIL consolidation-terzaghi-dx$sp" >> "$V"; continue
+  fi
+  check_case "$V" consolidation-terzaghi-dx$sp 0.05 "$B/validate_liquefaction" consolidation "$d"
+done
 echo "== consolidation-terzaghi-3d: the same layer in 3D at 2 cm, rollers at every side"
 ensure_run "$B" "$OUT" consolidation-terzaghi-3d
 check_case "$V" consolidation-terzaghi-3d 0.05 "$B/validate_liquefaction" consolidation "$OUT/consolidation-terzaghi-3d"

@@ -78,7 +78,7 @@ std::vector<ParameterField> make_table() {
        REAL(shake_start)},
       {"SHAKET1", "shake_end", "s", "time the shaking ends, 0 = never", FieldKind::Real, kAll,
        false, REAL(shake_end)},
-      {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing in the EP modes, the water's density in the soil-water mode) stops the run",
+      {"STOPWARN", "stop_on_warning", "-", "1: a health warning (particle pairing in the EP modes, the water's density or speed in the soil-water mode) stops the run",
        FieldKind::Integer, kSoil, false, INTEGER(stop_on_warning)},
       {"BETA", "free_surface_beta", "-", "free-surface density ratio (eq. 2.115)",
        FieldKind::Real, kHydro, false, REAL(free_surface_beta)},
