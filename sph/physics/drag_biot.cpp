@@ -19,7 +19,12 @@ struct DragFactor {
 };
 
 namespace {
-constexpr double kTolerance = 1e-10;   // relative residual of the implicit velocities
+// The relative residual of the implicit velocities. 1e-8 gives the ch. 6 runs of 1e-10 to
+// every printed digit (6.2.3's fronts and runout, the embankment's front, Darcy, Terzaghi, the
+// layer at rest, the drag block; 2026-12-24) in half the iterations (6.2.3: 8.4 -> 4.2 a step).
+// Looser is not safe: the residual is judged against M v, and where the seepage is a small
+// part of the velocity (the embankment: 1e-6 of it) it is the seepage that a looser solve loses.
+constexpr double kTolerance = 1e-8;
 constexpr int kMaxIterations = 2000;
 // The relative modes that both interpolants smooth away (a checkerboard of seepage) are damped
 // through the points' own values at this rate per solve: (1 - theta)^2 lambda dt, dt the

@@ -31,7 +31,7 @@
 //
 // It is applied by backward Euler over dt: the velocities u solve (M + dt K) u = M v, K the
 // symmetric positive semi-definite matrix of Phi, by conjugate gradients (warm-started from
-// the last solve's change u - v, to a relative residual of 1e-10), and each particle then
+// the last solve's change u - v, to a relative residual of 1e-8), and each particle then
 // takes the impulse -dt (K u)_i. The preconditioner is the diagonal, or, in 2D where the drag
 // is stiff (lambda dt > 20), a sparse LDL^T factorisation of M + dt K made at some step and
 // kept while the solve needs at most 6 iterations with it (the matrix changes slowly as the
