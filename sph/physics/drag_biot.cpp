@@ -35,7 +35,8 @@ constexpr double kZeroModeDamping = 0.2;
 // A kept factorisation is made again once a solve needs more iterations than this with it.
 constexpr int kRefactor = 6;
 // The factorisation pays for its triangular solves (about ten matrix products each) where the
-// drag is stiff: lambda dt above this (the embankment of 6.4: 50-50000; 6.2.3: 2.8-28).
+// drag is stiff: lambda dt above this (the embankment of 6.4: 50-50000; 6.2.3: 2.8 at the
+// book's DT, 14 at 1.5e-4 s).
 constexpr double kFactorFrom = 20.0;
 }  // namespace
 

@@ -35,10 +35,11 @@
 // takes the impulse -dt (K u)_i. The preconditioner is the diagonal, or, in 2D where the drag
 // is stiff (lambda dt > 20), a sparse LDL^T factorisation of M + dt K made at some step and
 // kept while the solve needs at most 6 iterations with it (the matrix changes slowly as the
-// particles move): the embankment of 6.4 then takes about 5 iterations a solve instead of
-// 340. The impulses sum to zero whatever the residual. Backward Euler is stable at any step (for k -> 0 the phases move
-// together), and "kick by the other forces, then drag" leaves a steady seepage at exactly
-// its Darcy value a / lambda: the pair-by-pair exponential used before gave
+// particles move): the embankment of 6.4 then takes about 5 iterations a solve, against 341
+// with the diagonal (measured at half the step). The impulses sum to zero whatever the
+// residual. Backward Euler is stable at any step (for k -> 0 the phases move together), and
+// "kick by the other forces, then drag" leaves a steady seepage at exactly its Darcy value
+// a / lambda: the pair-by-pair exponential used before gave
 // (a dt / 2) coth(lambda dt / 2) there, too fast by (lambda dt)^2 / 12 for small lambda dt
 // and by lambda dt / 2 for large. Phases moving together are nearly K's null space, so the
 // spectrum falls in two clusters (about 1 and 1 + lambda dt) and the solve needs few
