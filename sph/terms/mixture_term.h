@@ -58,15 +58,6 @@ class MixtureTermOf {
 template <int D>
 using MixtureTermListOf = std::vector<std::unique_ptr<MixtureTermOf<D>>>;
 
-template <int D>
-std::string term_line(const MixtureTermOf<D>& t) {
-  return t.describe() + "  [" + t.reads() + " -> " + t.writes() + "]";
-}
-
-template <int D>
-void apply_stage(const MixtureTermListOf<D>& terms, Stage stage, MixtureOf<D>& m) {
-  for (const auto& t : terms)
-    if (t->stage() == stage) t->apply(m);
-}
+// term_line and apply_stage: term.h.
 
 }  // namespace sph::terms

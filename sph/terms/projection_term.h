@@ -56,11 +56,7 @@ class ProjectionTermOf {
   virtual void apply(ProjectionStage stage, ProjectionStepOf<D>& st) = 0;
 };
 
-// "describe  [reads -> writes]", the line of the term list.
-template <int D>
-std::string term_line(const ProjectionTermOf<D>& t) {
-  return t.describe() + "  [" + t.reads() + " -> " + t.writes() + "]";
-}
+// term_line: term.h.
 
 template <int D>
 using ProjectionTermListOf = std::vector<std::unique_ptr<ProjectionTermOf<D>>>;

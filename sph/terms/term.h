@@ -85,17 +85,19 @@ class TermOf {
 template <int D>
 using TermListOf = std::vector<std::unique_ptr<TermOf<D>>>;
 
-// "describe  [reads -> writes]", the line of the term list.
-template <int D>
-std::string term_line(const TermOf<D>& t) {
+// "describe  [reads -> writes]", the line of the term list: of any scheme's terms (TermOf,
+// MixtureTermOf, ProjectionTermOf), which all say these three things.
+template <class Term>
+std::string term_line(const Term& t) {
   return t.describe() + "  [" + t.reads() + " -> " + t.writes() + "]";
 }
 
-// Runs the terms of one stage, in their order.
-template <int D>
-void apply_stage(const TermListOf<D>& terms, Stage stage, RatesOf<D>& r) {
+// Runs the terms of one stage, in their order: a list of terms that each name their Stage and
+// apply to the scheme's context (RatesOf for TermOf, MixtureOf for MixtureTermOf).
+template <class TermList, class Context>
+void apply_stage(const TermList& terms, Stage stage, Context& context) {
   for (const auto& t : terms)
-    if (t->stage() == stage) t->apply(r);
+    if (t->stage() == stage) t->apply(context);
 }
 
 }  // namespace sph::terms
