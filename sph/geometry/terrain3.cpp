@@ -152,6 +152,7 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
     if (i < 0 || j < 0 || i >= g.cols || j >= g.rows) return std::numeric_limits<double>::quiet_NaN();
     return g.bed[static_cast<std::size_t>(j) * g.cols + i];
   };
+  double carry = 0.0;   // the material columns' rounding remainder (below)
   for (int j = 0; j < g.rows; ++j)
     for (int i = 0; i < g.cols; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
@@ -171,21 +172,33 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
       const Vec3 nrm{-gxs / len, -gys / len, 1.0 / len};
       const double cosa = 1.0 / len;
       const double xl = (i + 0.5) * dx, yl = (j + 0.5) * dx;
-      // Material: lattice levels strictly between the bed and the ground surface.
+      // Each column is a vertical stack at spacing dx that follows the bed, not the cubic
+      // lattice: on a lattice the bed would be a staircase (a 15 deg slope steps by dx every
+      // 3.7 columns), and each wall particle's layer, hence the wall line it implies
+      // (physics/wall_geometry.h: layer k lies (k + 1/2) dx behind it), would be off the bed
+      // by up to dx / 2, by an amount that changes from column to column. A block on such a
+      // bed slid down 15 deg at 22 % less than the rigid-body acceleration, at either viscous
+      // form, and at +1 % on a flat lattice bed under gravity tilted by the same angle
+      // (docs/validation-terrain.md, "The energy line in 3D").
+      // Material: at zb + (k + 1/2) dx, as many as the column's thickness holds spacings,
+      // rounded with the remainder carried on to the next column (error diffusion along the
+      // rows): a release of uniform thickness 5.18 dx would otherwise lose 3.4 % of its volume
+      // in every column alike, where the cubic lattice's levels fall differently in each.
       if (zs - zb > tol) {
         const int id = t.releases[owner[c]].id;
-        const long k0 = static_cast<long>(std::floor(zb / dx - 0.5)) + 1;
-        for (long k = k0; (k + 0.5) * dx < zs; ++k) {
-          const double z = (k + 0.5) * dx;
-          if (z > zb) material.push_back({{xl, yl, z}, {}, 0, id});
-        }
+        const double want = (zs - zb) / dx + carry;
+        const long count = std::max(0L, std::lround(want));
+        carry = want - static_cast<double>(count);
+        for (long k = 0; k < count; ++k)
+          material.push_back({{xl, yl, zb + (k + 0.5) * dx}, {}, 0, id});
       }
-      // Wall: levels at or below the bed within `layers` spacings along the normal.
-      const long top = static_cast<long>(std::floor((zb - tol) / dx - 0.5));
-      for (long k = top;; --k) {
-        const double z = (k + 0.5) * dx;
-        const double dn = (zb - z) * cosa;
+      // Wall: the top particle half a spacing behind the bed along its normal, the rest
+      // dx apart below it, down to `layers` spacings of normal depth; each with the layer of
+      // its normal depth, so that the top row's wall line is the bed itself.
+      for (long k = 0;; ++k) {
+        const double dn = 0.5 * dx + k * dx * cosa;
         if (dn >= t.layers * dx) break;
+        const double z = zb - 0.5 * dx / cosa - k * dx;
         const int layer = std::max(0, std::min(t.layers - 1, static_cast<int>(std::floor(dn / dx))));
         wall.push_back({{xl, yl, z}, nrm, layer, 0});
       }

@@ -2,11 +2,14 @@
 // A 3D terrain from elevation rasters (book ch. 7: landslides over real topography). The
 // ground is a height field z(x, y); the failing mass lies between it and a sliding surface
 // below (a second elevation raster) or a release thickness (a raster of depths). Particles
-// sit on the lattice ((i + 1/2) dx, (j + 1/2) dx, (k + 1/2) dx) of a local frame whose origin is
-// the lower-left corner of the region of interest, so that map coordinates of 10^5-10^6 m
-// keep their precision: material where bed < z < ground inside the release, wall particles
-// below the bed down to `layers` spacings along the bed's normal (the vertical thickness grows
-// as 1 / cos(slope)), each with the bed's upward normal and the layer of its normal depth.
+// stand in the columns ((i + 1/2) dx, (j + 1/2) dx) of a local frame whose origin is the
+// lower-left corner of the region of interest, so that map coordinates of 10^5-10^6 m keep
+// their precision, each column a vertical stack at spacing dx that follows the bed z_b (not
+// the cubic lattice, whose levels would make the bed a staircase): material at z_b + (k + 1/2)
+// dx inside the release, as many as its thickness holds spacings (the rounding remainder
+// carried to the next column); wall particles from half a spacing behind the bed along its
+// normal down to `layers` spacings of normal depth (the vertical thickness grows as
+// 1 / cos(slope)), each with the bed's upward normal and the layer of its normal depth.
 #include <string>
 #include <vector>
 

@@ -8,16 +8,20 @@
 #    within 7 % of the point mass that keeps cos^2 15 of its kinetic energy at the toe (-4.6 %);
 #  - frictional (c = 0, phi = 40 deg): slope and flat within 5 % (+0.8 %, -1.1 %), reach within
 #    12 % of the line (-9.2 %: the mass also loses energy inside itself at the toe) and within
-#    10 % of the point mass with the toe loss (-7.1 %).
+#    10 % of the point mass with the toe loss (-7.1 %);
+#  - in 3D (data/energy-line-3d: the rigid block over the profile extruded 0.2 m across y, 2 cm,
+#    the Morris form): slope within 5 % (+0.2 %), flat within 15 % (+11.4 %: the block lands on
+#    its front corner at the toe, as the 2D block with the Morris form, +14.1 %), reach within
+#    10 % of the line (-9.7 %) and within 10 % of the point mass with the toe loss (-7.5 %).
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-energy-line.XXXXXX")
 trap 'rm -rf "$W"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 
-# check NAME DIR SLOPE_BOUND FLAT_BOUND LINE_BOUND KINK_BOUND
+# check NAME DIR SLOPE_BOUND FLAT_BOUND LINE_BOUND KINK_BOUND [TOE_X]
 check() {
-  awk -v name="$1" -v bs="$3" -v bf="$4" -v bl="$5" -v bk="$6" -v th=15 -v de=10 -v toe=2.0526 '
+  awk -v name="$1" -v bs="$3" -v bf="$4" -v bl="$5" -v bk="$6" -v th=15 -v de=10 -v toe="${7:-2.0526}" '
     FNR == NR { if ($1 == "com_drop_m") H = $2; if ($1 == "com_travel_m") L = $2; next }
     /^#/ { next }
     { t = $1; x = $12; rear = $6; front = $2; ms = $10
@@ -52,4 +56,8 @@ check rigid "$W/rigid" 0.05 0.10 0.10 0.07 || fail "the rigid block against the 
 sed 's/^cohesion 1e5.*/cohesion 0/; s/^friction_angle 0/friction_angle 40/' "$S/data/energy-line/scene.txt" > "$W/frictional.txt"
 run "$W/frictional.txt" "$W/frictional"
 check frictional "$W/frictional" 0.05 0.05 0.12 0.10 || fail "the frictional block against the energy line"
+# 3D: the local frame's origin is the terrain grid's west edge, map x = -0.11 m, so the toe
+# stands at local x = 2.0526 + 0.11.
+run "$S/data/energy-line-3d/scene.txt" "$W/rigid3"
+check rigid3 "$W/rigid3" 0.05 0.15 0.10 0.10 2.1626 || fail "the 3D rigid block against the energy line"
 echo "test_energy_line: ok"
