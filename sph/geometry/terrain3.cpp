@@ -152,8 +152,10 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
     if (i < 0 || j < 0 || i >= g.cols || j >= g.rows) return std::numeric_limits<double>::quiet_NaN();
     return g.bed[static_cast<std::size_t>(j) * g.cols + i];
   };
-  double carry = 0.0;   // the material columns' rounding remainder (below)
-  for (int j = 0; j < g.rows; ++j)
+  for (int j = 0; j < g.rows; ++j) {
+    // The material columns' rounding remainder (below), carried along the row and started
+    // afresh in each, so that a terrain the same in every row gives the same rows.
+    double carry = 0.0;
     for (int i = 0; i < g.cols; ++i) {
       const std::size_t c = static_cast<std::size_t>(j) * g.cols + i;
       const double zb = g.bed[c], zs = g.surface[c];
@@ -181,8 +183,8 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
       // form, and at +1 % on a flat lattice bed under gravity tilted by the same angle
       // (docs/validation-terrain.md, "The energy line in 3D").
       // Material: at zb + (k + 1/2) dx, as many as the column's thickness holds spacings,
-      // rounded with the remainder carried on to the next column (error diffusion along the
-      // rows): a release of uniform thickness 5.18 dx would otherwise lose 3.4 % of its volume
+      // rounded with the remainder carried on to the next column of the row (error diffusion):
+      // a release of uniform thickness 5.18 dx would otherwise lose 3.4 % of its volume
       // in every column alike, where the cubic lattice's levels fall differently in each.
       if (zs - zb > tol) {
         const int id = t.releases[owner[c]].id;
@@ -203,6 +205,7 @@ Discretization3 discretize_terrain3(const Terrain3Spec& t, const Parameters& par
         wall.push_back({{xl, yl, z}, nrm, layer, 0});
       }
     }
+  }
   for (const Release3& r : t.releases) {
     bool any = false;
     for (const Item& m : material) any = any || m.id == r.id;

@@ -10,9 +10,8 @@
 #    12 % of the line (-9.2 %: the mass also loses energy inside itself at the toe) and within
 #    10 % of the point mass with the toe loss (-7.1 %);
 #  - in 3D (data/energy-line-3d: the rigid block over the profile extruded 0.2 m across y, 2 cm,
-#    the Morris form): slope within 5 % (+0.2 %), flat within 15 % (+11.4 %: the block lands on
-#    its front corner at the toe, as the 2D block with the Morris form, +14.1 %), reach within
-#    10 % of the line (-9.7 %) and within 10 % of the point mass with the toe loss (-7.5 %).
+#    `viscous_form central`): the bounds of the 2D rigid block, slope 5 % (measured +1.7 %),
+#    flat 10 % (-4.0 %), line 10 % (-3.5 %), point mass with the toe loss 7 % (-1.2 %).
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-energy-line.XXXXXX")
@@ -59,5 +58,5 @@ check frictional "$W/frictional" 0.05 0.05 0.12 0.10 || fail "the frictional blo
 # 3D: the local frame's origin is the terrain grid's west edge, map x = -0.11 m, so the toe
 # stands at local x = 2.0526 + 0.11.
 run "$S/data/energy-line-3d/scene.txt" "$W/rigid3"
-check rigid3 "$W/rigid3" 0.05 0.15 0.10 0.10 2.1626 || fail "the 3D rigid block against the energy line"
+check rigid3 "$W/rigid3" 0.05 0.10 0.10 0.07 2.1626 || fail "the 3D rigid block against the energy line"
 echo "test_energy_line: ok"

@@ -1,6 +1,6 @@
 // The 3D terrain's particle columns: on a plane slope the bed is the same in every column (no
 // staircase), the wall line of every top wall particle is the bed, and the release keeps its
-// volume.
+// volume row by row.
 #include "sph/geometry/terrain3.h"
 
 #include <gtest/gtest.h>
@@ -75,16 +75,24 @@ TEST(Terrain3, MaterialStandsOnTheBedAndKeepsTheReleaseVolume) {
   const auto d = slope(grid3);
   const auto& s = d.particles;
   std::map<int, double> lowest;   // column -> lowest material z
-  int material = 0;
+  std::map<int, std::map<int, int>> count;   // row -> column -> particles
   for (int i = 0; i < s.size(); ++i) {
     if (s.pmat[i] == 0) continue;
-    ++material;
     const int col = static_cast<int>(std::floor(s.x[i].x / kDx));
+    ++count[static_cast<int>(std::floor(s.x[i].y / kDx))][col];
     auto it = lowest.find(col);
     if (it == lowest.end() || s.x[i].z < it->second) lowest[col] = s.x[i].z;
   }
-  // 10 columns x 6 rows of 5.18 spacings: 310.8 particles, the rounding carried on.
-  EXPECT_NEAR(material, 10 * kRows * 5.18, 1.0);
+  // Each row: 10 columns of 5.18 spacings, 51.8 particles, the rounding carried along the
+  // row; the terrain is the same in every row, so are the rows (a block symmetric across the
+  // slope stays so: with the remainder carried from row to row it drifted sideways).
+  ASSERT_EQ(count.size(), static_cast<std::size_t>(kRows));
+  for (const auto& [row, cols] : count) {
+    int n = 0;
+    for (const auto& c : cols) n += c.second;
+    EXPECT_NEAR(n, 10 * 5.18, 0.5) << "row " << row;
+    EXPECT_EQ(cols, count.begin()->second) << "row " << row;
+  }
   ASSERT_EQ(lowest.size(), 10u);
   for (const auto& [col, z] : lowest) {
     const double x = (col + 0.5) * kDx + grid3.origin_x;
