@@ -322,7 +322,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     last_checkpoint_step = step;
     ++sum.checkpoints;
   };
-  long solver_its = 0, solver_calls = 0, last_nsub = 1;
+  long solver_its = 0, solver_calls = 0, last_nsub = 1, viscous_its = 0;
   double solver_time = 0.0;
   double particle_steps = 0.0;
   std::vector<char> gone;
@@ -372,6 +372,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         ++solver_calls;
         sum.wall_corrections += rep.wall_corrections;
         sum.implicit_steps += rep.implicit_iterations > 0;
+        viscous_its += rep.implicit_iterations;
         sum.amg_setups += rep.amg_setups;
         // (nsub > 1 implies SUBSTEP 1: a single step was checked against the bound above.)
         if (nsub > 1 && q + 1 < nsub) {
@@ -480,6 +481,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   sum.simulated = time - start.time;
   sum.particle_steps_per_second = sum.wall > 0 ? particle_steps / sum.wall : 0.0;
   sum.mean_solver_iterations = solver_calls ? double(solver_its) / solver_calls : 0.0;
+  sum.mean_viscous_iterations = sum.implicit_steps ? double(viscous_its) / sum.implicit_steps : 0.0;
   sum.mean_solver_seconds = solver_calls ? solver_time / solver_calls : 0.0;
   sum.front = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < n; ++i)
@@ -498,12 +500,12 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     std::snprintf(line, sizeof line,
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
-                  "solver iterations/step %.1f  pressure solve ms/step %.3g  AMG setups %ld  implicit viscous steps %ld  wall corrections %ld  "
+                  "solver iterations/step %.1f  pressure solve ms/step %.3g  AMG setups %ld  implicit viscous steps %ld  viscous iterations/step %.1f  wall corrections %ld  "
                   "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d  checkpoints %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations,
                   1e3 * sum.mean_solver_seconds, sum.amg_setups, sum.implicit_steps,
-                  sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
+                  sum.mean_viscous_iterations, sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
                   sum.warnings, sum.checkpoints);
     *log << line;
     if (p.outflow)

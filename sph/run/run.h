@@ -39,6 +39,7 @@ struct RunSummary {
   double mean_solver_iterations = 0.0;
   double mean_solver_seconds = 0.0;  // wall time of a pressure solve, mean over the steps
   long implicit_steps = 0;
+  double mean_viscous_iterations = 0.0;  // the implicit viscous solve's, over the steps that took it
   long amg_setups = 0;          // BoomerAMG hierarchies built (pressure and viscous solves)
   // Largest (sub-)step over the stable bound (eq. 2.108) at its start: at most 1, since a
   // step is sub-stepped, and its rest split again, whenever the bound falls below it.
