@@ -7,7 +7,7 @@
 namespace sph::neighbors {
 
 template <class V>
-bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* skip) {
+bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* skip, Skip mode) {
   bool rebuild = !built_ || x.size() != x_at_build_.size();
   if (!rebuild) {
     const double limit2 = 0.25 * skin_ * skin_;
@@ -19,10 +19,23 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
   }
   if (!rebuild) return false;
   periodic_cell_search(x, radius_ + skin_, period_, rows_, work_);
+  const int n = static_cast<int>(x.size());
+  idle_.assign(n, 0);
   if (skip && !skip->empty()) {
-    // In place: each row keeps its candidates that are not both flagged, in their order.
     const char* f = skip->data();
-    const int n = static_cast<int>(x.size());
+    if (mode == Skip::Idle) {
+      // The idle flags become the flags to skip: a flagged particle with an unflagged
+      // candidate keeps every pair.
+#pragma omp parallel for schedule(static) if (run_parallel(n))
+      for (int i = 0; i < n; ++i) {
+        if (!f[i]) continue;
+        bool near = false;
+        for (int k = rows_.offset[i]; k < rows_.offset[i + 1] && !near; ++k) near = !f[rows_.index[k]];
+        idle_[i] = !near;
+      }
+      f = idle_.data();
+    }
+    // In place: each row keeps its candidates that are not both flagged, in their order.
     int w = 0;
     for (int i = 0; i < n; ++i) {
       const int begin = rows_.offset[i], end = rows_.offset[i + 1];

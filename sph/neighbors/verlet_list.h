@@ -14,10 +14,19 @@ template <class V>
 class VerletListOf {
  public:
   VerletListOf(double radius, double skin) : radius_(radius), skin_(skin) {}
+  // What `skip` drops: every pair of two flagged particles, or only the pairs of two idle ones.
+  enum class Skip { Flagged, Idle };
   // Rebuilds the candidates when needed (first call, particle count change, displacement);
   // returns true if it rebuilt. `skip` (optional, one flag per particle): no candidate pair
   // between two flagged particles (walls, in a scheme that never reads wall-wall pairs).
-  bool update(const std::vector<V>& x, const std::vector<char>* skip = nullptr);
+  // With Skip::Idle, only between two idle ones: flagged particles none of whose candidates is
+  // unflagged (walls beyond the reach of the material, in a scheme that reads wall-wall pairs
+  // only near it). While every particle moves less than skin/2, an idle particle has no
+  // unflagged particle within `radius`, and a particle that is not idle keeps its whole row.
+  bool update(const std::vector<V>& x, const std::vector<char>* skip = nullptr,
+              Skip mode = Skip::Flagged);
+  // The idle particles of the last rebuild (all 0 unless it ran with Skip::Idle).
+  const std::vector<char>& idle() const { return idle_; }
   void invalidate() { built_ = false; }
   // A domain periodic along x: candidates at the nearest image, displacements across the ends.
   void set_periodic(const PeriodicX& period) { period_ = period; built_ = false; }
@@ -35,6 +44,7 @@ class VerletListOf {
   PeriodicX period_;
   std::vector<V> x_at_build_;
   NeighborRows rows_;
+  std::vector<char> idle_;
   CellSearchWork<V> work_;
 };
 

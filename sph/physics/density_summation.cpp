@@ -28,6 +28,26 @@ template void density_summation(const neighbors::PairListOf<Vec3>&, const std::v
                                 std::vector<double>&);
 
 template <class V>
+void density_summation_among(const neighbors::PairListOf<V>& pl, const std::vector<double>& m,
+                             const std::vector<char>& among, std::vector<double>& rho) {
+  const int n = pl.size();
+  rho.resize(n);
+#pragma omp parallel for schedule(static) if (run_parallel(n))
+  for (int i = 0; i < n; ++i) {
+    if (!among[i]) continue;
+    double s = m[i] * pl.W0;
+    for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k)
+      if (among[pl.j[k]]) s += m[pl.j[k]] * pl.W[k];
+    rho[i] = s;
+  }
+}
+
+template void density_summation_among(const neighbors::PairListOf<Vec2>&, const std::vector<double>&,
+                                      const std::vector<char>&, std::vector<double>&);
+template void density_summation_among(const neighbors::PairListOf<Vec3>&, const std::vector<double>&,
+                                      const std::vector<char>&, std::vector<double>&);
+
+template <class V>
 void density_summation_normalised(const neighbors::PairListOf<V>& pl,
                                   const std::vector<double>& m,
                                   const std::vector<double>& rho_old, std::vector<double>& rho) {

@@ -11,6 +11,12 @@ namespace sph::physics {
 template <class V>
 void density_summation(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
                        std::vector<double>& rho_out);
+// The summation over the partners flagged in `among` alone, for the rows flagged there (other
+// rows untouched), in the order of density_summation: a flagged particle none of whose
+// partners is unflagged gets the same bits from either.
+template <class V>
+void density_summation_among(const neighbors::PairListOf<V>& pairs, const std::vector<double>& m,
+                             const std::vector<char>& among, std::vector<double>& rho_out);
 // (rho_out must not be rho_old.)
 template <class V>
 void density_summation_normalised(const neighbors::PairListOf<V>& pairs,

@@ -43,7 +43,39 @@ template <int D>
 void ProjectionISPHOf<D>::prepare(Particles& s, double time) {
   g_ = body_.at(time);
   if (!s.has_pressure()) throw std::logic_error("projection scheme needs the pressure field");
+  const int n = s.size();
+  wall_.assign(n, 0);
+  walls_fixed_ = true;
+  for (int i = 0; i < n; ++i) {
+    wall_[i] = s.is_boundary(i);
+    if (wall_[i] && norm2(s.v[i]) > 0) walls_fixed_ = false;
+  }
+  wall_rho_.clear();
   verlet_.invalidate();
+}
+
+template <int D>
+void ProjectionISPHOf<D>::summation_at(const Particles& s, std::vector<double>& rho) {
+  // A wall particle enters only through its pairs with the material, and through its pairs
+  // with the walls near the material (their Neumann rows, the dry walls' pressures). When no
+  // wall moves, the pairs of two walls beyond the material's reach (the Verlet list's idle
+  // ones, most of a 3D terrain) are left out, and such a wall keeps its density from its
+  // wall partners alone, which is then its whole summation, bit for bit. The first build keeps
+  // every pair and gives those densities.
+  const bool first = walls_fixed_ && wall_rho_.empty();
+  verlet_.update(s.x, walls_fixed_ && !first ? &wall_ : nullptr,
+                 neighbors::VerletListOf<V>::Skip::Idle);
+  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
+  physics::density_summation(pairs_, s.m, rho);
+  if (first) {
+    physics::density_summation_among(pairs_, s.m, wall_, wall_rho_);
+    verlet_.invalidate();
+  } else if (walls_fixed_) {
+    const std::vector<char>& idle = verlet_.idle();
+    const int n = s.size();
+    for (int i = 0; i < n; ++i)
+      if (idle[i]) rho[i] = wall_rho_[i];
+  }
 }
 
 template <int D>
@@ -75,9 +107,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
                                 time,   report};
 
   // Configuration n: density and the predictor.
-  verlet_.update(s.x);
-  neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
-  physics::density_summation(pairs_, s.m, rho_n_);
+  summation_at(s, rho_n_);
   rho_eff_ = rho_n_;
   for (int i = 0; i < n; ++i)
     if (s.is_boundary(i)) rho_eff_[i] = rho0;
@@ -90,9 +120,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   xn_ = s.x;
   if (p_.ppe_alpha > 0) {
     for (int i = 0; i < n; ++i) s.x[i] = xn_[i] + ustar_[i] * dt;
-    verlet_.update(s.x);
-    neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
-    physics::density_summation(pairs_, s.m, rho_star_);
+    summation_at(s, rho_star_);
   } else {
     rho_star_ = rho_n_;
   }

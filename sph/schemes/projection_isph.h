@@ -58,8 +58,14 @@ class ProjectionISPHOf : public SchemeOf<D> {
   kernels::Kernel<D> kernel_;
   V g_;                        // the body force of the current step (body_ at its time)
   physics::BodyForceOf<D> body_;
+  // The pairs and the summation density (2.51) at configuration s.x, into rho.
+  void summation_at(const Particles& s, std::vector<double>& rho);
+
   neighbors::VerletListOf<V> verlet_;
   neighbors::PairListOf<V> pairs_;
+  std::vector<char> wall_;         // one flag per particle
+  bool walls_fixed_ = false;       // no wall particle moves: walls far from the material idle
+  std::vector<double> wall_rho_;   // each wall's summation over its wall partners alone
   terms::ProjectionTermListOf<D> terms_;
   std::vector<double> rho_n_, rho_star_, rho_eff_;
   std::vector<V> ustar_, xn_, vnew_;

@@ -87,3 +87,57 @@ TEST(VerletList, RebuildsAfterLargeMoveCountChangeAndInvalidate) {
   EXPECT_TRUE(vl.update(x));
   EXPECT_EQ(vl.builds(), 5);
 }
+
+// Skip::Idle: a wall lattice under a moving block. Only the pairs of two walls beyond the
+// block's reach are dropped; every pair closer than the radius that touches the block or a
+// wall near it stays a candidate while the block moves less than skin/2.
+TEST(VerletList, IdleSkipDropsOnlyPairsOfWallsBeyondTheMaterial) {
+  const double dx = 0.01, radius = 0.024, skin = 0.005;
+  std::vector<Vec2> x;
+  std::vector<char> wall;
+  for (int a = 0; a < 100; ++a)
+    for (int b = 0; b < 3; ++b) {
+      x.push_back({a * dx, -b * dx});
+      wall.push_back(1);
+    }
+  for (int a = 0; a < 10; ++a)
+    for (int b = 0; b < 5; ++b) {
+      x.push_back({0.2 + a * dx, (b + 1) * dx});
+      wall.push_back(0);
+    }
+  const int n = static_cast<int>(x.size());
+  sph::neighbors::VerletList vl(radius, skin);
+  using Skip = sph::neighbors::VerletList::Skip;
+  for (int move = 0; move < 2; ++move) {
+    // The second time the block has moved 0.4 skin along the bed: no rebuild.
+    EXPECT_EQ(vl.update(x, &wall, Skip::Idle), move == 0);
+    const std::vector<char>& idle = vl.idle();
+    NeighborRows truth, wide;
+    sph::neighbors::brute_force_search(x, radius, truth);
+    sph::neighbors::brute_force_search(x, radius + skin, wide);
+    int idle_count = 0;
+    for (int i = 0; i < n; ++i) {
+      if (move == 0) {
+        bool near = false;
+        for (int k = wide.offset[i]; k < wide.offset[i + 1]; ++k) near = near || !wall[wide.index[k]];
+        EXPECT_EQ(idle[i] != 0, wall[i] && !near) << "particle " << i;
+      }
+      idle_count += idle[i];
+      for (int k = truth.offset[i]; k < truth.offset[i + 1]; ++k) {
+        const int j = truth.index[k];
+        if (idle[i] && idle[j]) {
+          EXPECT_FALSE(has(vl.candidates(), i, j)) << i << "-" << j;
+          EXPECT_TRUE(wall[i] && wall[j]);
+        } else {
+          ASSERT_TRUE(has(vl.candidates(), i, j)) << "pair " << i << "-" << j << " missed";
+        }
+      }
+      if (idle[i]) {   // an idle wall has no material within the radius
+        for (int k = truth.offset[i]; k < truth.offset[i + 1]; ++k) EXPECT_TRUE(wall[truth.index[k]]);
+      }
+    }
+    EXPECT_GT(idle_count, 200);   // most of the bed
+    EXPECT_LT(idle_count, 300);
+    for (int i = 300; i < n; ++i) x[i].x += 0.4 * skin;
+  }
+}

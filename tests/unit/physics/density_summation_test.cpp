@@ -53,3 +53,37 @@ TEST(DensitySummation, NormalisedFormRestoresTruncatedSupport) {
   sph::physics::density_summation_normalised(l.pairs, m, old, rho);
   for (double r : rho) EXPECT_NEAR(r, rho0, 1e-12 * rho0);  // corners included
 }
+
+// The summation among flagged partners: a flagged row with no unflagged partner has the bits of
+// the whole summation; a row next to unflagged ones has less; unflagged rows are untouched.
+TEST(DensitySummation, AmongFlaggedPartnersMatchesTheWholeSumWhereNoOtherIsNear) {
+  const double dx = 0.01, rho0 = 1000.0;
+  const kn::Kernel2 kernel = kn::BSpline<2>(1.3 * dx);
+  const int n = 15;
+  const Lattice l = lattice(n, dx, kernel);
+  // The bottom row's first three flagged off ("material"), the rest flagged ("walls").
+  std::vector<char> among(l.x.size(), 1);
+  for (int a = 0; a < 3; ++a) among[a] = 0;
+  std::vector<double> m(l.x.size(), rho0 * dx * dx), whole, part(l.x.size(), -1.0);
+  sph::physics::density_summation(l.pairs, m, whole);
+  sph::physics::density_summation_among(l.pairs, m, among, part);
+  const double reach = kn::support_of(kernel);
+  int far = 0, near = 0;
+  for (std::size_t i = 0; i < l.x.size(); ++i) {
+    if (!among[i]) {
+      EXPECT_EQ(part[i], -1.0);
+      continue;
+    }
+    bool touches = false;
+    for (int a = 0; a < 3; ++a) touches = touches || sph::norm(l.x[i] - l.x[a]) < reach;
+    if (touches) {
+      EXPECT_LT(part[i], whole[i]) << i;
+      ++near;
+    } else {
+      EXPECT_EQ(part[i], whole[i]) << i;   // bit for bit
+      ++far;
+    }
+  }
+  EXPECT_GT(near, 3);
+  EXPECT_GT(far, 150);
+}
