@@ -79,7 +79,13 @@ std::vector<std::string> SolidExplicitOf<D>::terms() const {
 
 template <int D>
 void SolidExplicitOf<D>::build_pairs(const Particles& s) {
-  verlet_.update(s.x);
+  // With the wall stress extrapolated (every wall at rest), a wall beyond the material's reach
+  // takes no part: its stress, presented velocity and density come from its material
+  // partners, and its kernel correction and velocity gradient are read only through pairs
+  // with the material. The pairs of two such walls (the Verlet list's idle ones) are left
+  // out; a wall near the material keeps its whole row.
+  verlet_.update(s.x, extrapolate_ ? &boundary_ : nullptr,
+                 neighbors::VerletListOf<V>::Skip::Idle);
   neighbors::build_pairs(s.x, verlet_.candidates(), kernel_, pairs_);
 }
 
