@@ -131,7 +131,7 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
 
 template <class V>
 void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
-                 CellSearchWork<V>& work) {
+                 CellSearchWork<V>& work, const char* skip) {
   constexpr int D = V::kDim;
   const int n = static_cast<int>(x.size());
   if (n == 0) {
@@ -186,6 +186,17 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     std::vector<V>& xs = work.xs;
     xs.resize(n);
     for (int k = 0; k < n; ++k) xs[k] = x[order[k]];
+    const char* fs = nullptr;
+    const char* cf = nullptr;
+    if (skip) {
+      work.flag_sorted.resize(n);
+      work.cell_flagged.assign(ncells, 1);
+      for (int k = 0; k < n; ++k) work.flag_sorted[k] = skip[order[k]];
+      for (int i = 0; i < n; ++i)
+        if (!skip[i]) work.cell_flagged[cell[i]] = 0;
+      fs = work.flag_sorted.data();
+      cf = work.cell_flagged.data();
+    }
     // Calls row(c0, c1) for the x-ranges [c0, c1] of cells next to the cell of particle i.
     auto rows_of = [&](int i, auto&& row) {
       const int cx = cell[i] % nc[0];
@@ -206,6 +217,19 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     };
     auto visit = [&](int i, int s0, int s1, auto&& emit) {
       const V xi = x[i];
+      if (fs && skip[i]) {
+        // A flagged particle: only the unflagged ones, cell by cell.
+        rows_of(i, [&](int c0, int c1) {
+          for (int c = c0; c <= c1; ++c) {
+            if (cf[c]) continue;
+            for (int k = start[c]; k < start[c + 1]; ++k) {
+              const int j = order[k];
+              if (!fs[k] && (j < s0 || j >= s1) && norm2(xi - xs[k]) < r2) emit(j);
+            }
+          }
+        });
+        return;
+      }
       rows_of(i, [&](int c0, int c1) {
         for (int k = start[c0]; k < start[c1 + 1]; ++k) {
           const int j = order[k];
@@ -254,7 +278,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     auto first = std::lower_bound(sorted_key.begin(), sorted_key.end(), lo_key);
     for (auto it = first; it != sorted_key.end() && *it <= hi_key; ++it) {
       const int j = order[it - sorted_key.begin()];
-      if (j == i || (j >= s0 && j < s1)) continue;
+      if (j == i || (j >= s0 && j < s1) || (skip && skip[i] && skip[j])) continue;
       if (norm2(x[i] - x[j]) < r2) emit(j);
     }
   };
@@ -280,9 +304,9 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
 }
 
 template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out,
-                          CellSearchWork<Vec2>& work);
+                          CellSearchWork<Vec2>& work, const char* skip);
 template void cell_search(const std::vector<Vec3>& x, double radius, NeighborRows& out,
-                          CellSearchWork<Vec3>& work);
+                          CellSearchWork<Vec3>& work, const char* skip);
 
 template <class V>
 void brute_force_search(const std::vector<V>& x, double radius, NeighborRows& out) {

@@ -24,6 +24,7 @@ struct CellSearchWork {
   std::vector<int> cell, start, order, cursor;
   std::vector<int> low, high;   // per row: partners below / above its thread's block (serially: the pairs found)
   std::vector<V> xs;
+  std::vector<char> flag_sorted, cell_flagged;   // with `skip`: the flags in cell order; cells all flagged
   // periodic_cell_search: the particles with their images, whose owner each is, their rows.
   std::vector<V> xa;
   std::vector<int> owner;
@@ -31,9 +32,12 @@ struct CellSearchWork {
 };
 
 // All j != i with |x_i - x_j| < radius, by linked cells of side `radius`; V is Vec2 or Vec3.
+// With `skip` (one flag per particle), not the pairs of two flagged particles: a flagged
+// particle does not scan the cells that hold flagged particles only (the wall layers of a
+// scene, most of a 3D terrain).
 template <class V>
 void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
-                 CellSearchWork<V>& work);
+                 CellSearchWork<V>& work, const char* skip = nullptr);
 template <class V>
 void cell_search(const std::vector<V>& x, double radius, NeighborRows& out) {
   CellSearchWork<V> work;

@@ -18,10 +18,26 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
     rebuild = worst > limit2;
   }
   if (!rebuild) return false;
-  periodic_cell_search(x, radius_ + skin_, period_, rows_, work_);
   const int n = static_cast<int>(x.size());
   idle_.assign(n, 0);
-  if (skip && !skip->empty()) {
+  const bool skipping = skip && !skip->empty();
+  // Where most particles are skipped (the wall layers of a 3D scene, the idle walls of a
+  // terrain), the search leaves their pairs out itself. Skip::Idle then searches twice: the
+  // first search's flagged rows hold their unflagged candidates alone, so an empty one is
+  // idle; the second leaves out the pairs of two idle particles. Elsewhere (and in a
+  // periodic domain) the whole search and a filter cost less. Both give the same rows.
+  const bool in_search = skipping && !period_.on() && skipped_share_ > 0.5;
+  if (in_search) {
+    const char* f = skip->data();
+    cell_search(x, radius_ + skin_, rows_, work_, f);
+    if (mode == Skip::Idle) {
+      for (int i = 0; i < n; ++i) idle_[i] = f[i] && rows_.offset[i + 1] == rows_.offset[i];
+      cell_search(x, radius_ + skin_, rows_, work_, idle_.data());
+    }
+  } else {
+    periodic_cell_search(x, radius_ + skin_, period_, rows_, work_);
+  }
+  if (skipping && !in_search) {
     const char* f = skip->data();
     if (mode == Skip::Idle) {
       // The idle flags become the flags to skip: a flagged particle with an unflagged
@@ -45,6 +61,12 @@ bool VerletListOf<V>::update(const std::vector<V>& x, const std::vector<char>* s
     }
     rows_.offset[n] = w;
     rows_.index.resize(w);
+  }
+  if (skipping) {
+    const char* f = mode == Skip::Idle ? idle_.data() : skip->data();
+    long skipped = 0;
+    for (int i = 0; i < n; ++i) skipped += f[i] != 0;
+    skipped_share_ = n > 0 ? static_cast<double>(skipped) / n : 0.0;
   }
   x_at_build_ = x;
   built_ = true;

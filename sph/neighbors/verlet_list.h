@@ -45,6 +45,7 @@ class VerletListOf {
   std::vector<V> x_at_build_;
   NeighborRows rows_;
   std::vector<char> idle_;
+  double skipped_share_ = 0.0;   // the share of skipped (flagged, or idle) particles at the last build
   CellSearchWork<V> work_;
 };
 

@@ -171,3 +171,46 @@ TEST(CellSearch, SerialAndParallelPathsEqualBruteForce) {
   EXPECT_EQ(rows.index, truth.index);
 #endif
 }
+
+// With a skip flag per particle the search leaves out the pairs of two flagged particles:
+// the brute-force rows less those pairs, on the dense grid and the sorted-cell path, on one
+// to three threads. The flagged particles are a thick slab (whole cells of them, which a
+// flagged particle does not scan) and a random sprinkling.
+TEST(CellSearch, SkipFlagsLeaveOutFlaggedPairsOnly) {
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec3> x(4000);
+  std::vector<char> flag(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = {0.4 * u(rng), 0.2 * u(rng), 0.3 * u(rng)};
+    flag[i] = x[i].z < 0.15 || u(rng) < 0.2;
+  }
+  std::vector<Vec3> sparse = x;
+  sparse[5] = {3e4, 2e4, 1e4};   // the sorted-cell path
+  const double radius = 0.03;
+  for (const std::vector<Vec3>* pts : {&x, &sparse}) {
+    NeighborRows all, truth;
+    sph::neighbors::brute_force_search(*pts, radius, all);
+    truth.offset.assign(1, 0);
+    for (std::size_t i = 0; i + 1 < all.offset.size(); ++i) {
+      for (int k = all.offset[i]; k < all.offset[i + 1]; ++k)
+        if (!(flag[i] && flag[all.index[k]])) truth.index.push_back(all.index[k]);
+      truth.offset.push_back(static_cast<int>(truth.index.size()));
+    }
+    ASSERT_LT(truth.index.size(), all.index.size() * 3 / 4);   // the skip drops many pairs
+    sph::neighbors::CellSearchWork<Vec3> work;
+#ifdef _OPENMP
+    const int saved = omp_get_max_threads();
+    for (int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+#endif
+      NeighborRows rows;
+      sph::neighbors::cell_search(*pts, radius, rows, work, flag.data());
+      EXPECT_EQ(rows.offset, truth.offset);
+      EXPECT_EQ(rows.index, truth.index);
+#ifdef _OPENMP
+    }
+    omp_set_num_threads(saved);
+#endif
+  }
+}

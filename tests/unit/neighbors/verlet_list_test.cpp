@@ -141,3 +141,42 @@ TEST(VerletList, IdleSkipDropsOnlyPairsOfWallsBeyondTheMaterial) {
     for (int i = 300; i < n; ++i) x[i].x += 0.4 * skin;
   }
 }
+
+// Where most particles are skipped the list finds its rows by a search that leaves the pairs
+// out (VerletListOf::update); elsewhere by the whole search and a filter. The two give the
+// same rows and idle flags: the first build takes the second way, a rebuild at the same
+// positions the first.
+TEST(VerletList, SearchThenFilterAndTheSkippingSearchGiveTheSameRows) {
+  const double dx = 0.01, radius = 0.024, skin = 0.005;
+  std::vector<sph::Vec3> x;
+  std::vector<char> wall;
+  for (int a = 0; a < 40; ++a)
+    for (int b = 0; b < 12; ++b)
+      for (int c = 0; c < 3; ++c) {
+        x.push_back({a * dx, b * dx, -c * dx});
+        wall.push_back(1);
+      }
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 4; ++c) {
+        x.push_back({0.1 + a * dx, 0.03 + b * dx, (c + 1) * dx});
+        wall.push_back(0);
+      }
+  using Skip = sph::neighbors::VerletList3::Skip;
+  for (Skip mode : {Skip::Flagged, Skip::Idle}) {
+    sph::neighbors::VerletList3 vl(radius, skin);
+    ASSERT_TRUE(vl.update(x, &wall, mode));
+    const NeighborRows first = vl.candidates();
+    const std::vector<char> idle = vl.idle();
+    vl.invalidate();
+    ASSERT_TRUE(vl.update(x, &wall, mode));
+    EXPECT_EQ(vl.candidates().offset, first.offset);
+    EXPECT_EQ(vl.candidates().index, first.index);
+    EXPECT_EQ(vl.idle(), idle);
+    if (mode == Skip::Idle) {
+      long n_idle = 0;
+      for (char f : idle) n_idle += f;
+      EXPECT_GT(n_idle, static_cast<long>(x.size()) / 2);   // the skipping search did run
+    }
+  }
+}
