@@ -192,6 +192,13 @@ const std::vector<ParameterField>& parameter_table() {
 
 bool field_applies(const ParameterField& f, Mode m) { return (f.modes & mode_bit(m)) != 0; }
 
+double free_surface_divr_of(const Parameters& p) {
+  if (p.free_surface_divr >= 0) return p.free_surface_divr;
+  return p.mode == Mode::Water && p.dimension == 2 && p.scheme == "projection"
+             ? kDefaultFreeSurfaceDivr2
+             : 0.0;
+}
+
 std::vector<std::string> check_parameters(const Parameters& p) {
   std::vector<std::string> bad;
   auto need = [&](bool ok, const char* key, const std::string& what) {
@@ -267,8 +274,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
        "unknown kernel '" + p.kernel + "' (known: " + kernels::kernel_names() + ")");
   if (is_hydrodynamic(p.mode)) {
     need(p.free_surface_beta > 0 && p.free_surface_beta < 1, "BETA", "must lie in (0, 1)");
-    need(p.free_surface_divr >= 0 && p.free_surface_divr < p.dimension, "FSDIVR",
-         "must lie in [0, NDIM) (div r is NDIM inside the fluid)");
+    need(p.free_surface_divr == -1 || (p.free_surface_divr >= 0 && p.free_surface_divr < p.dimension),
+         "FSDIVR", "must lie in [0, NDIM) (div r is NDIM inside the fluid), or be -1 (by the mode)");
     need(p.xsph >= 0 && p.xsph <= 1, "XSPH", "must lie in [0, 1]");
     need(p.noslip_beta_max >= 1, "BETAMAX", "must be at least 1");
     need(p.ppe_tolerance > 0 && p.ppe_tolerance < 1, "PPETOL", "must lie in (0, 1)");

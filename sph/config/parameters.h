@@ -78,9 +78,10 @@ struct Parameters {
 
   // Hydrodynamic modes (NNB = 1, 2)
   double free_surface_beta = 0.95;   // eq. 2.115
-  // Also free where div r < this (Lee et al. 2008; D inside, about D/2 on the surface); 0: the
-  // book's density criterion alone (physics/free_surface.h)
-  double free_surface_divr = 0.0;
+  // Also free where div r < this and rho* < rho0 (Lee et al. 2008; D inside, about D/2 on the
+  // surface); 0: the book's density criterion alone (physics/free_surface.h); -1: by the mode,
+  // free_surface_divr_of() below
+  double free_surface_divr = -1.0;
   double xsph = 0.0;                // chi of eq. 2.116 (0: off)
   double noslip_beta_max = 1.5;     // eq. 2.120
   double ppe_tolerance = 1.0e-6;    // relative residual of the pressure Poisson solve
@@ -193,5 +194,12 @@ bool field_applies(const ParameterField& f, Mode m);
 
 // Checks the values for physical sense; returns a list of "field: problem" messages.
 std::vector<std::string> check_parameters(const Parameters& p);
+
+// The position-divergence limit of the free surface (FSDIVR) a run uses: the given one, or for
+// -1 (not given) 1.5 in 2D water with the projection scheme (Lee et al. 2008 take 1.5 in 2D;
+// docs/validation.md, "Hydrostatic tank") and 0 otherwise, so that a scene, a 2.dat and the
+// book's files without the row run alike.
+constexpr double kDefaultFreeSurfaceDivr2 = 1.5;
+double free_surface_divr_of(const Parameters& p);
 
 }  // namespace sph

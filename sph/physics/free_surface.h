@@ -15,13 +15,18 @@ int flag_free_surface(const std::vector<double>& rho, double rho0, double beta,
 // The geometric criterion of Lee et al. (2008), J. Comput. Phys. 227: the divergence of the
 // position, div r_i = sum_j V_j (x_j - x_i).grad_i W_ij with V_j = m_j / rho0, is D inside the
 // fluid and falls to about half of it on the surface, however the surface rows are packed; a
-// material particle with div r_i < `limit` is flagged as well (added to `flag`). The density
-// criterion alone lets the surface of a tank at rest settle into rows packed up to the
-// threshold, where the flags flicker from step to step and with them the Dirichlet rows of
-// the pressure solve (the whole column's pressure jumps). Returns the number flagged in all.
+// material particle with div r_i < `limit` and rho_i < rho0 is flagged as well (added to
+// `flag`). The density criterion alone lets the surface of a tank at rest settle into rows
+// packed up to the threshold, where the flags flicker from step to step and with them the
+// Dirichlet rows of the pressure solve (the whole column's pressure jumps). The density bound:
+// a surface particle pressed against its neighbours (rho_i >= rho0) keeps its pressure row, or
+// nothing pushes it apart from them; without it, clusters of p = 0 particles formed on the
+// tank's surface (summation density up to 1.6 rho0) and moved at 0.18 sqrt(g H). Returns the
+// number flagged in all.
 template <int D>
 int flag_free_surface_divergence(const ParticleSetOf<D>& s,
-                                 const neighbors::PairListOf<Vec<D>>& pairs, double rho0,
-                                 double limit, std::vector<char>& flag);
+                                 const neighbors::PairListOf<Vec<D>>& pairs,
+                                 const std::vector<double>& rho, double rho0, double limit,
+                                 std::vector<char>& flag);
 
 }  // namespace sph::physics

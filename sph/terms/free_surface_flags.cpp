@@ -17,13 +17,15 @@ void FreeSurfaceByDensityOf<D>::apply(ProjectionStage stage, ProjectionStepOf<D>
 
 template <int D>
 std::string FreeSurfaceByDivergenceOf<D>::describe() const {
-  return "free surface also where div r < " + term_number(limit_) + " (Lee et al. 2008)";
+  return "free surface also where div r < " + term_number(limit_) +
+         " and rho < rho0 (Lee et al. 2008)";
 }
 
 template <int D>
 void FreeSurfaceByDivergenceOf<D>::apply(ProjectionStage stage, ProjectionStepOf<D>& st) {
   if (stage == ProjectionStage::FreeSurface)
-    physics::flag_free_surface_divergence(st.s, st.pairs, rho0_, limit_, st.s.free_surface);
+    physics::flag_free_surface_divergence(st.s, st.pairs, st.rho, rho0_, limit_,
+                                          st.s.free_surface);
 }
 
 template class FreeSurfaceByDensityOf<2>;

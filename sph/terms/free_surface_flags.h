@@ -1,8 +1,9 @@
 #pragma once
 // The free-surface particles of the projection scheme: where the pressure equation takes its
-// Dirichlet condition p = 0. By density (book eq. 2.115: rho < beta rho0, FSBETA) and, where the
-// scene asks (`free_surface_divr`, FSDIVR), also by the divergence of the position (Lee et al.
-// 2008, physics/free_surface.h). Both act in the FreeSurface stage, on the solve's configuration.
+// Dirichlet condition p = 0. By density (book eq. 2.115: rho < beta rho0, FSBETA) and, where
+// FSDIVR > 0 (the scene default for 2D water, 1.5), also by the divergence of the position (Lee
+// et al. 2008, physics/free_surface.h) where the particle is not compressed. Both act in the
+// FreeSurface stage, on the solve's configuration.
 #include "sph/terms/projection_term.h"
 
 namespace sph::terms {
@@ -25,7 +26,7 @@ class FreeSurfaceByDivergenceOf : public ProjectionTermOf<D> {
  public:
   FreeSurfaceByDivergenceOf(double rho0, double limit) : rho0_(rho0), limit_(limit) {}
   std::string describe() const override;
-  std::string reads() const override { return "x m"; }
+  std::string reads() const override { return "x m rho"; }
   std::string writes() const override { return "free"; }
   void apply(ProjectionStage stage, ProjectionStepOf<D>& st) override;
 

@@ -19,7 +19,8 @@ ProjectionTermListOf<D> projection_terms(const Parameters& p, const kernels::Ker
   add(std::make_unique<ProjectionViscosityOf<D>>(p, std::move(law), std::move(law_name)));
   // The density criterion sets every particle's flag; the divergence one adds to it.
   add(std::make_unique<FreeSurfaceByDensityOf<D>>(p.density, p.free_surface_beta));
-  if (p.free_surface_divr > 0) add(std::make_unique<FreeSurfaceByDivergenceOf<D>>(p.density, p.free_surface_divr));
+  const double divr = free_surface_divr_of(p);
+  if (divr > 0) add(std::make_unique<FreeSurfaceByDivergenceOf<D>>(p.density, divr));
   add(std::make_unique<PressureProjectionOf<D>>(p));
   if (p.xsph > 0) add(std::make_unique<XsphOf<D>>(p.xsph));
   if (p.shifting > 0) {

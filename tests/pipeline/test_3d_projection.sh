@@ -19,6 +19,7 @@ sed -e 's/^slope 30 .*/dimension 3\nwidth 0.05\nside_walls 0/' \
 awk '$1 == "relative_error" { exit !($2 < 0.05) }' "$W/s.txt" || { echo "3D sliding block off"; exit 1; }
 grep -v '^scheme' "$S/data/tank-3d/scene.txt" | sed -e 's/^spacing 0.01/spacing 0.02/' \
   -e 's/^steps 1000 .*/steps 500/' -e 's/^dt 1e-3 .*/dt 2e-3/' > "$W/tank.txt"
+echo "scheme projection" >> "$W/tank.txt"   # 3D water defaults to the weakly compressible one
 "$B/discretize" "$W/tank.txt" -o "$W/tank" 2>/dev/null
 "$B/fc" -C "$W/tank" 2>/dev/null
 "$B/dlsph" -C "$W/tank" -q

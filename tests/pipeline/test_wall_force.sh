@@ -1,8 +1,8 @@
 #!/bin/sh
 # The force gauges against hydrostatics (data/tank-gauges, validate wall-force): water at rest,
 # the right wall against rho g H^2 / 2 and the bed against the weight, at spacings 1 cm, 5 mm
-# and 2.5 mm. FORCE.DAT holds interval means (docs/formats.md). Measured: side wall -4.5,
-# -2.6, -1.5 %; bed -0.9, -0.5, -0.2 %. Asserted: the side-wall error falls with each halving
+# and 2.5 mm. FORCE.DAT holds interval means (docs/formats.md). Measured: side wall -4.6,
+# -2.5, -1.6 %; bed -0.9, -0.5, -0.3 %. Asserted: the side-wall error falls with each halving
 # of the spacing and stays under 8, 5 and 3 %; the bed error under 2 %. Before the dry wall
 # rows got their pressure the side-wall error grew with resolution.
 set -eu

@@ -46,4 +46,40 @@ TEST(ParameterTable, AmgReuseBelowOneIsRefused) {
   EXPECT_NE(all.find("AMGREUSE"), std::string::npos) << all;
 }
 
+// FSDIVR not given (-1): the position-divergence criterion in 2D water with the projection
+// scheme only; a given value stands in every mode; values outside [0, NDIM) other than -1 are
+// refused by name.
+TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
+  sph::Parameters p;
+  p.mode = sph::Mode::Water;
+  EXPECT_EQ(p.free_surface_divr, -1.0);
+  EXPECT_EQ(sph::free_surface_divr_of(p), sph::kDefaultFreeSurfaceDivr2);
+  p.scheme = "weakly-compressible";
+  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
+  p.scheme = "projection";
+  p.dimension = 3;
+  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
+  p.dimension = 2;
+  p.mode = sph::Mode::Bingham;
+  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
+  p.free_surface_divr = 1.2;
+  EXPECT_EQ(sph::free_surface_divr_of(p), 1.2);
+  p.mode = sph::Mode::Water;
+  p.free_surface_divr = 0.0;
+  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
+  auto messages = [&] {
+    std::string all;
+    for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+    return all;
+  };
+  for (double ok : {-1.0, 0.0, 1.5}) {
+    p.free_surface_divr = ok;
+    EXPECT_EQ(messages().find("FSDIVR"), std::string::npos) << ok;
+  }
+  for (double bad : {-0.5, 2.0}) {
+    p.free_surface_divr = bad;
+    EXPECT_NE(messages().find("FSDIVR"), std::string::npos) << bad;
+  }
+}
+
 }  // namespace

@@ -60,10 +60,17 @@ sph::kernels::Kernel2 kernel_of(const sph::Parameters& p) {
 }  // namespace
 
 TEST(ProjectionTerms, TheListFollowsTheScene) {
-  Built bare = tank("");
+  // 2D water flags its free surface by density and by the position divergence unless the
+  // scene sets free_surface_divr 0 (the book's density criterion alone).
+  Built bare = tank("free_surface_divr 0");
   const auto k = kernel_of(bare.p);
   EXPECT_EQ(names(list(bare, k)), (std::vector<std::string>{"viscosity: N", "free surface",
                                                             "pressure Poi", "wall guard: "}));
+  Built plain = tank("");
+  EXPECT_EQ(plain.p.free_surface_divr, sph::kDefaultFreeSurfaceDivr2);
+  EXPECT_EQ(names(list(plain, k)),
+            (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
+                                      "pressure Poi", "wall guard: "}));
   Built all = tank("xsph 0.5\nshifting 0.5\nfree_surface_divr 1.5");
   const auto t = list(all, k);
   EXPECT_EQ(names(t), (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
