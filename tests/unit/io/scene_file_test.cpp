@@ -101,3 +101,26 @@ TEST(SceneFile, RollerEndWallsFixOnlyTheVelocityAcross) {
   EXPECT_INPUT_ERROR(parse(body + "side_walls 2\n" + walls), "s.txt:11", "field 'side_walls'",
                      "roller");
 }
+
+// The defaults a water scene resolves by its dimension: 2D takes the projection scheme with the
+// position-divergence free surface (FSDIVR 1.5), 3D the weakly compressible scheme; a scene's
+// own scheme and free_surface_divr stand.
+TEST(SceneFile, WaterDefaultsFollowTheDimension) {
+  const std::string mat = "material 1\n 0 0\n 0.05 0\n 0.05 0.03\n 0 0.03\nend\n";
+  const std::string water = "mode water\ndensity 1000\nspacing 0.01\nsteps 10\ndt 1e-3\n";
+  const std::string three = "dimension 3\nwidth 0.03\ngravity 0 0 -9.81\n";
+  auto p2 = parse(water + mat).params;
+  EXPECT_EQ(p2.scheme, "projection");
+  EXPECT_EQ(p2.free_surface_divr, sph::kDefaultFreeSurfaceDivr2);
+  EXPECT_EQ(parse(water + "free_surface_divr 0\n" + mat).params.free_surface_divr, 0.0);
+  EXPECT_EQ(parse(water + "scheme weakly-compressible\n" + mat).params.free_surface_divr, 0.0);
+  auto p3 = parse(water + three + mat).params;
+  EXPECT_EQ(p3.scheme, "weakly-compressible");
+  EXPECT_EQ(p3.free_surface_divr, 0.0);
+  auto p3p = parse(water + three + "scheme projection\n" + mat).params;
+  EXPECT_EQ(p3p.scheme, "projection");
+  EXPECT_EQ(p3p.free_surface_divr, 0.0);
+  auto pb = parse("mode bingham\ndensity 1800\ncohesion 100\nfriction_angle 0\nspacing 0.01\n"
+                  "steps 10\ndt 1e-3\n" + mat).params;
+  EXPECT_EQ(pb.free_surface_divr, 0.0);
+}
