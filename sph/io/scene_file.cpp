@@ -560,17 +560,17 @@ Scene parse(const RecordFile& file) {
     if (sc.revolve)
       throw InputError({file.path(), sc.revolve_line, "revolve"}, "is a 3D key (needs 'dimension 3')");
   }
+  // 3D water takes the weakly compressible scheme unless the scene names one: it is the one
+  // validated in 3D (a tank at rest within 2 %, the channel dam break), while the projection
+  // scheme's tank at rest moves at up to 27 % of sqrt(g H) along the box's edges
+  // (docs/validation-3d.md). Set before the free-surface default, which depends on it.
+  if (p.mode == Mode::Water && p.dimension == 3 && !given.count("scheme"))
+    p.scheme = "weakly-compressible";
   // 2D water in the projection scheme flags its free surface by the position divergence as
   // well as by density (physics/free_surface.h): with the density criterion alone the surface
   // flags flicker and the whole column's pressure jumps (docs/validation.md, "Hydrostatic
   // tank"). Bingham soil and 3D keep the book's criterion unless the scene asks. Resolved
   // here, so that 2.dat states the value the run takes.
-  // 3D water takes the weakly compressible scheme unless the scene names one: it is the one
-  // validated in 3D (a tank at rest within 2 %, the channel dam break), while the projection
-  // scheme's tank at rest moves at up to 27 % of sqrt(g H) at the box's bottom edges
-  // (docs/validation-3d.md). Before the free-surface default, which depends on the scheme.
-  if (p.mode == Mode::Water && p.dimension == 3 && !given.count("scheme"))
-    p.scheme = "weakly-compressible";
   p.free_surface_divr = free_surface_divr_of(p);
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;
