@@ -21,6 +21,15 @@ echo "== ritter: Ritter (1892)"
 check_case "$V" ritter 0.06 "$B/validate" ritter "$OUT/ritter" --h0 0.1
 echo "== hydrostatic tank"
 check_case "$V" hydrostatic 0.05 "$B/validate" hydrostatic "$OUT/hydrostatic"
+# The tank at rest over 10 s (issue "numerical defects", item 3: every frame within 3 %, the
+# spurious speeds below 2 % of sqrt(g H)), frames of the last 9 s.
+if [ ! -f "$OUT/hydrostatic-10s/MOVE.MGF" ] || [ "$B/dlsph" -nt "$OUT/hydrostatic-10s/MOVE.MGF" ]; then
+  run_scene "$B" "$ROOT/data/hydrostatic/scene.txt" "$OUT/hydrostatic-10s" steps=20000 output_every=100 ||
+    { echo "the 10 s run of data/hydrostatic failed"; exit 1; }
+fi
+echo "== hydrostatic tank over 10 s (frames of 1-10 s): every frame, then the speeds"
+check_measure "$V" hydrostatic-10s-pressure 0.03 pressure_rms_error_largest_frame 2 "$B/validate" hydrostatic "$OUT/hydrostatic-10s" --window 9
+check_measure "$V" hydrostatic-10s-speed 0.02 max_velocity_over_sqrt_gH 2 "$B/validate" hydrostatic "$OUT/hydrostatic-10s" --window 9
 echo "== tank-gauges: force gauges against rho g H^2 / 2 and the weight"
 check_case "$V" tank-gauges - "$B/validate" wall-force "$OUT/tank-gauges"
 for v in "$ROOT"/bench/validate-*.sh; do [ -x "$v" ] && "$v" "$B" "$OUT" "$V"; done
