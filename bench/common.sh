@@ -24,13 +24,18 @@ summary_field() {
 }
 # median of the arguments
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END{print (NR%2)?a[(NR+1)/2]:(a[NR/2]+a[NR/2+1])/2}'; }
+# stale BUILD SCENEFILE DIR: true when DIR holds no run, or one older than the scene file or
+# the tools (then the caller runs it again).
+stale() {
+  [ ! -f "$3/MOVE.MGF" ] || [ "$2" -nt "$3/MOVE.MGF" ] || [ "$1/dlsph" -nt "$3/MOVE.MGF" ] ||
+    [ "$1/discretize" -nt "$3/MOVE.MGF" ]
+}
 # ensure_run BUILD OUT SCENE: the run of data/SCENE in OUT/SCENE, made when missing or older
 # than the scene file or the tools.
 ensure_run() {
   _root=$(cd "$(dirname "$0")/../.." 2>/dev/null && pwd)
   [ -f "$_root/data/$3/scene.txt" ] || _root=$(cd "$(dirname "$0")/.." && pwd)
-  if [ ! -f "$2/$3/MOVE.MGF" ] || [ "$_root/data/$3/scene.txt" -nt "$2/$3/MOVE.MGF" ] ||
-     [ "$1/dlsph" -nt "$2/$3/MOVE.MGF" ] || [ "$1/discretize" -nt "$2/$3/MOVE.MGF" ]; then
+  if stale "$1" "$_root/data/$3/scene.txt" "$2/$3"; then
     if ! run_scene "$1" "$_root/data/$3/scene.txt" "$2/$3"; then
       echo "the run of data/$3 failed:"; tail -3 "$2/$3"/*.log; return 1
     fi

@@ -12,7 +12,7 @@ check_measure "$V" tank-3d-pressure 0.02 pressure_rms_error_largest_frame 2 "$B/
 check_measure "$V" tank-3d-speed 0.02 max_velocity_over_sqrt_gH 2 "$B/validate" hydrostatic "$OUT/tank-3d"
 # The channel at 5 mm (63,008 particles, 2-4 minutes on 2 threads) and the 2D sections.
 d5="$OUT/dambreak-3d-5mm"
-if [ ! -f "$d5/MOVE.MGF" ] || [ "$ROOT/data/dambreak-3d/scene.txt" -nt "$d5/MOVE.MGF" ]; then
+if stale "$B" "$ROOT/data/dambreak-3d/scene.txt" "$d5"; then
   run_scene "$B" "$ROOT/data/dambreak-3d/scene.txt" "$d5" spacing=0.005 dt=5e-4 steps=600 output_every=20
 fi
 for dx in 0.01 0.005; do
@@ -42,7 +42,7 @@ done
 for s in shear-elastic-3d elastic-beam-3d column-axisymmetric; do ensure_run "$B" "$OUT" $s; done
 # The box to gamma = 0.3 is judged, the book's gamma = 0.6 reported (docs/validation-3d.md).
 g3="$OUT/shear-elastic-3d-g03"
-if [ ! -f "$g3/MOVE.MGF" ] || [ "$ROOT/data/shear-elastic-3d/scene.txt" -nt "$g3/MOVE.MGF" ] || [ "$B/dlsph" -nt "$g3/MOVE.MGF" ]; then
+if stale "$B" "$ROOT/data/shear-elastic-3d/scene.txt" "$g3"; then
   run_scene "$B" "$ROOT/data/shear-elastic-3d/scene.txt" "$g3" steps=3000
 fi
 echo "== shear-elastic-3d to gamma 0.3: Hooke (eq. 4.15) and the exact Jaumann simple shear, in the x-z plane"
@@ -50,7 +50,7 @@ check_case "$V" shear-elastic-3d-g03 0.01 "$B/validate_ep" shear-elastic "$g3"
 echo "== shear-elastic-3d to gamma 0.6 (the book's): reported"
 check_case "$V" shear-elastic-3d - "$B/validate_ep" shear-elastic "$OUT/shear-elastic-3d"
 b5="$OUT/elastic-beam-3d-5mm"
-if [ ! -f "$b5/MOVE.MGF" ] || [ "$ROOT/data/elastic-beam-3d/scene.txt" -nt "$b5/MOVE.MGF" ] || [ "$B/dlsph" -nt "$b5/MOVE.MGF" ]; then
+if stale "$B" "$ROOT/data/elastic-beam-3d/scene.txt" "$b5"; then
   run_scene "$B" "$ROOT/data/elastic-beam-3d/scene.txt" "$b5" spacing=0.005 dt=3.2e-5 steps=12500 output_every=100
 fi
 # The 2.5 mm beam (eight particles across) is judged against 2 %, the 5 mm one reported; and the
@@ -71,7 +71,7 @@ for a in 0.5 1; do
   for dx in 0.02 0.01; do
     d="$OUT/column-axisymmetric-a$a-$dx"
     [ "$a" = 0.5 ] && [ "$dx" = 0.01 ] && d="$OUT/column-axisymmetric"
-    if [ ! -f "$d/MOVE.MGF" ] || [ "$ROOT/data/column-axisymmetric/scene.txt" -nt "$d/MOVE.MGF" ] || [ "$B/dlsph" -nt "$d/MOVE.MGF" ]; then
+    if stale "$B" "$ROOT/data/column-axisymmetric/scene.txt" "$d"; then
       # a = 1: the column 0.1 m high on a floor of radius 0.32 m (Lube: r_inf = 0.224 m), 0.8 s.
       if [ "$a" = 1 ]; then
         sed -e 's/^  0.25 0.0$/  0.32 0.0/' -e 's/^  0.1 0.05$/  0.1 0.1/' -e 's/^  0.0 0.05$/  0.0 0.1/' \

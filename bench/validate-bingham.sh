@@ -13,7 +13,7 @@ check_case "$V" bingham-poiseuille 0.20 "$B/validate_soil" poiseuille "$OUT/bing
 for dx in 0.005 0.0025; do
   for wall in material wall; do
     d="$OUT/bingham-poiseuille-$dx-$wall"
-    if [ ! -f "$d/MOVE.MGF" ] || [ "$ROOT/data/bingham-poiseuille/scene.txt" -nt "$d/MOVE.MGF" ] || [ "$B/dlsph" -nt "$d/MOVE.MGF" ]; then
+    if stale "$B" "$ROOT/data/bingham-poiseuille/scene.txt" "$d"; then
       run_scene "$B" "$ROOT/data/bingham-poiseuille/scene.txt" "$d" spacing=$dx wall_viscosity=$wall
     fi
     bound=-

@@ -23,7 +23,7 @@ echo "== hydrostatic tank"
 check_case "$V" hydrostatic 0.05 "$B/validate" hydrostatic "$OUT/hydrostatic"
 # The tank at rest over 10 s (issue "numerical defects", item 3: every frame within 3 %, the
 # spurious speeds below 2 % of sqrt(g H)), frames of the last 9 s.
-if [ ! -f "$OUT/hydrostatic-10s/MOVE.MGF" ] || [ "$B/dlsph" -nt "$OUT/hydrostatic-10s/MOVE.MGF" ]; then
+if stale "$B" "$ROOT/data/hydrostatic/scene.txt" "$OUT/hydrostatic-10s"; then
   run_scene "$B" "$ROOT/data/hydrostatic/scene.txt" "$OUT/hydrostatic-10s" steps=20000 output_every=100 ||
     { echo "the 10 s run of data/hydrostatic failed"; exit 1; }
 fi
