@@ -2,6 +2,8 @@
 //   validate martin-moyce DIR   surge front and column height against Martin and Moyce (1952)
 //   validate ritter DIR         depth profiles against Ritter's (1892) solution
 //   validate hydrostatic DIR    pressure against rho g (H - y) and the spurious velocity
+//   validate dambreak-start DIR the first instants of a released column against its inviscid
+//                               initial acceleration (the face and three columns inside)
 //   validate wall-force DIR     mean force gauges of water at rest: a side wall against
 //                               rho g H^2 / 2, the bed against the weight (FORCE.DAT, FC.DAT)
 // DIR holds 2.dat and MOVE.MGF of a run. Results go to stdout; --series FILE writes the curves
@@ -15,6 +17,7 @@
 #include <sstream>
 
 #include "sph/analysis/curve_error.h"
+#include "sph/analysis/released_column.h"
 #include "sph/analysis/ritter.h"
 #include "sph/analysis/surge_front.h"
 #include "sph/core/cli.h"
@@ -290,9 +293,62 @@ int wall_force(const std::string& dir, sph::cli::Parser& cli) {
   return 0;
 }
 
+// The column's face and the three columns inside it (the particles between 0.2 H and 0.8 H,
+// away from the two corners): their mean x displacement over the inviscid a_x t^2 / 2
+// (analysis/released_column.h), frame by frame up to --until. The column is read from the
+// first frame: a = largest x + dx/2, H = largest y + dx/2. The material rows keep their order
+// from frame to frame (no outflow), so the k-th row is the same particle in every frame.
+int dambreak_start(const std::string& dir, sph::cli::Parser& cli) {
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  const double dx = par.spacing;
+  const double g = norm(par.gravity<3>());
+  const double until = cli.get_double("--until", 0.05);
+  cli.finish();
+  sph::io::ColumnTable move(dir + "/MOVE.MGF");
+  const auto frames = material_frames(move);
+  const Frame& f0 = frames.front();
+  double xmax = -1e300, ymax = -1e300;
+  for (const Vec2& x : f0.x) {
+    xmax = std::max(xmax, x.x);
+    ymax = std::max(ymax, x.y);
+  }
+  const double a = xmax + 0.5 * dx, H = ymax + 0.5 * dx;
+  constexpr int kColumns = 4;
+  std::vector<int> column(f0.x.size(), -1);
+  std::vector<double> ax(f0.x.size(), 0.0);
+  for (std::size_t i = 0; i < f0.x.size(); ++i) {
+    const int c = static_cast<int>(std::lround((xmax - f0.x[i].x) / dx));
+    const double y = f0.x[i].y;
+    if (c < 0 || c >= kColumns || y < 0.2 * H || y > 0.8 * H) continue;
+    column[i] = c;
+    // The face row stands for the face x = a; the rows inside at their own x.
+    ax[i] = sph::analysis::released_column_acceleration_x(c == 0 ? a : f0.x[i].x, y, a, H, g);
+  }
+  std::printf("# released column a = %g m, H = %g m: mean x displacement over the inviscid a_x t^2/2,\n"
+              "# the face row and the rows 1, 2, 3 spacings inside (particles at 0.2-0.8 H)\n"
+              "# columns: time[s] face[-] inside1[-] inside2[-] inside3[-]\n", a, H);
+  for (std::size_t k = 1; k < frames.size() && frames[k].time <= until + 1e-12; ++k) {
+    const Frame& f = frames[k];
+    if (f.x.size() != f0.x.size())
+      throw sph::InputError({dir + "/MOVE.MGF", 0, "frame"},
+                            "the material count changes between frames (outflow): rows cannot be followed");
+    double moved[kColumns] = {}, theory[kColumns] = {};
+    const double t = f.time;
+    for (std::size_t i = 0; i < f.x.size(); ++i) {
+      if (column[i] < 0) continue;
+      moved[column[i]] += f.x[i].x - f0.x[i].x;
+      theory[column[i]] += 0.5 * ax[i] * t * t;
+    }
+    std::printf("%.4g", t);
+    for (int c = 0; c < kColumns; ++c) std::printf(" %.3f", theory[c] > 0 ? moved[c] / theory[c] : 0.0);
+    std::printf("\n");
+  }
+  return 0;
+}
+
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate", "martin-moyce|ritter|hydrostatic|wall-force DIR [options]",
+      "validate", "martin-moyce|ritter|hydrostatic|dambreak-start|wall-force DIR [options]",
       "Validation measures of a run in DIR (2.dat, MOVE.MGF) against experiment or theory.",
       {{"--series", "", "FILE", "write the compared curves to FILE"},
        {"--max-error", "", "E", "exit status 3 when the error exceeds E"},
@@ -303,21 +359,23 @@ int body(int argc, char** argv) {
        {"--dam-x", "", "X", "ritter: dam position [m] (0)"},
        {"--times", "", "T1,T2", "ritter: snapshot times [s] (0.3,0.7,1.0)"},
        {"--window", "", "T", "hydrostatic: the last T seconds of frames are measured (0.5)"},
+       {"--until", "", "T", "dambreak-start: the frames up to T [s] (0.05)"},
        {"--from", "", "T", "wall-force: start of the mean [s] (0.5)"},
        {"--side", "", "NAME", "wall-force: gauge of the side wall (right)"},
        {"--bed", "", "NAME", "wall-force: gauge of the bed (bed)"}},
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (martin-moyce, ritter, hydrostatic, wall-force) and a run folder");
+    cli.problem("expected a case (martin-moyce, ritter, hydrostatic, dambreak-start, wall-force) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
   if (what == "martin-moyce") return martin_moyce(dir, cli);
   if (what == "ritter") return ritter(dir, cli);
   if (what == "hydrostatic") return hydrostatic(dir, cli);
+  if (what == "dambreak-start") return dambreak_start(dir, cli);
   if (what == "wall-force") return wall_force(dir, cli);
-  cli.problem("unknown case '" + what + "' (martin-moyce, ritter, hydrostatic, wall-force)");
+  cli.problem("unknown case '" + what + "' (martin-moyce, ritter, hydrostatic, dambreak-start, wall-force)");
   cli.finish();
   return 2;
 }
