@@ -28,3 +28,22 @@ echo "== sliding-block: a rigid block on a Coulomb plane against g (sin 30 - cos
 check_case "$V" sliding-block 0.05 "$B/validate_soil" slide "$OUT/sliding-block"
 echo "== soilflow-55: peak impact force against Table 4.2 (276.5 N; flume geometry assumed)"
 check_case "$V" soilflow-55 - "$B/validate_soil" impact "$OUT/soilflow-55" --width 0.3 --measured 276.5
+# A cohesionless heap below its friction angle stands, and one above it slumps to phi or
+# flatter (data/heap-rest, 4 s; docs/validation-bingham.md, "A heap below its friction angle").
+for a in 20 40; do
+  d="$OUT/heap-rest-$a"
+  if stale "$B" "$ROOT/data/heap-rest/scene.txt" "$d"; then
+    if [ $a = 20 ]; then
+      run_scene "$B" "$ROOT/data/heap-rest/scene.txt" "$d" steps=800 output_every=80
+    else
+      mkdir -p "$d"
+      sed 's/^  0 0.182$/  0 0.4196/' "$ROOT/data/heap-rest/scene.txt" > "$d/steep.txt"
+      run_scene "$B" "$d/steep.txt" "$d" steps=800 output_every=80
+    fi
+  fi
+done
+echo "== heap-rest: a 20 deg heap of c = 0, phi = 30 deg stands (profile change over 4 s, then its creep over the last 2 s)"
+check_measure "$V" heap-rest 0.02 profile_change 2 "$B/validate_soil" heap "$OUT/heap-rest-20"
+check_measure "$V" heap-rest-creep 0.002 creep_second_half 2 "$B/validate_soil" heap "$OUT/heap-rest-20"
+echo "== heap-rest at 40 deg (above phi): it slumps to phi or flatter"
+check_case "$V" heap-rest-40 0.001 "$B/validate_soil" heap "$OUT/heap-rest-40"

@@ -6,6 +6,9 @@
 //                                   (--smooth T: also the peak of its running mean over T s)
 //   validate_soil slide DIR         a block on a Coulomb bed (WALLPHI): its acceleration from
 //                                   t = --from T on against g_x - |g_y| tan(delta), or at rest
+//   validate_soil heap DIR          a cohesionless heap (c = 0) against its friction angle: one
+//                                   below phi stands (its profile unchanged, no creep), one
+//                                   above it slumps to phi or flatter
 // DIR holds 2.dat and MOVE.MGF (FORCE.DAT for impact) of a run. Results go to stdout;
 // --series FILE writes the compared curves; --max-error E makes the exit status 3 when the
 // main error exceeds E.
@@ -184,6 +187,79 @@ int yield_slump(const std::string& dir, sph::cli::Parser& cli) {
   return verdict(std::max(err, std::abs(L - L_ref) / L_ref), bound);
 }
 
+// The heap folded about its centre line: the surface height of each column of width dx from the
+// centre outwards (the higher of the two sides).
+std::vector<double> folded_heights(const Frame& f, double xc, double dx, int cols, double bed) {
+  std::vector<Vec2> folded;
+  folded.reserve(f.x.size());
+  for (const Vec2& p : f.x) folded.push_back({xc + std::abs(p.x - xc), p.y});
+  return sph::analysis::column_heights(folded, xc, dx, cols, bed);
+}
+
+int heap(const std::string& dir, sph::cli::Parser& cli) {
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  const double xc = cli.get_double("--center", 0.0);
+  const double bed = cli.get_double("--bed", 0.0);
+  const double bound = cli.get_double("--max-error", -1);
+  cli.finish();
+  if (par.cohesion != 0 || !(par.friction_angle > 0))
+    throw sph::InputError({dir + "/2.dat", 0, "COHESION"}, "heap needs c = 0 and phi > 0");
+  const double dx = par.spacing, deg = 180.0 / 3.14159265358979323846;
+  const auto frames = material_frames(sph::io::ColumnTable(dir + "/MOVE.MGF"));
+  if (frames.size() < 3) throw sph::InputError({dir + "/MOVE.MGF", 0, "frame"}, "fewer than 3 frames");
+  const Frame& first = frames.front();
+  const Frame& mid = frames[frames.size() / 2];
+  const Frame& last = frames.back();
+  // Toe: the outer edge of the farther side; height: the highest column.
+  auto toe = [&](const Frame& f) {
+    double t = 0.0;
+    for (const Vec2& p : f.x) t = std::max(t, std::abs(p.x - xc) + 0.5 * dx);
+    return t;
+  };
+  const double toe0 = toe(first), toe1 = toe(last);
+  const int cols = static_cast<int>(std::ceil(std::max(toe0, toe1) / dx));
+  const auto h0 = folded_heights(first, xc, dx, cols, bed);
+  const auto hm = folded_heights(mid, xc, dx, cols, bed);
+  const auto h1 = folded_heights(last, xc, dx, cols, bed);
+  const double top0 = *std::max_element(h0.begin(), h0.end());
+  const double top1 = *std::max_element(h1.begin(), h1.end());
+  // Profile changes over the initial footprint, as a share of the initial height.
+  double change = 0.0, creep = 0.0;
+  int n = 0;
+  for (int c = 0; c < cols; ++c) {
+    if (!(h0[c] > 0)) continue;
+    change += std::abs(h1[c] - h0[c]);
+    creep += std::abs(h1[c] - hm[c]);
+    ++n;
+  }
+  change = n ? change / n / top0 : 0.0;
+  creep = n ? creep / n / top0 : 0.0;
+  const double slope0 = std::atan(top0 / toe0) * deg, slope1 = std::atan(top1 / toe1) * deg;
+  const double phi = par.friction_angle;
+  auto sf = series_file(cli, "# validate_soil heap " + dir +
+                                 "\n# columns: x[m] h_initial[m] h_mid[m] h_final[m]\n");
+  if (sf) {
+    for (int c = 0; c < cols; ++c)
+      sf->stream() << xc + (c + 0.5) * dx << " " << h0[c] << " " << hm[c] << " " << h1[c] << "\n";
+    sf->commit();
+  }
+  const bool below = slope0 < phi;
+  std::printf("# cohesionless heap, phi = %g deg, mean initial slope %.4g deg: %s\n", phi, slope0,
+              below ? "below phi, it must stand" : "above phi, it must slump to phi or flatter");
+  std::printf("# profile changes over the initial footprint, mean |dh| / initial height; the creep "
+              "from the middle frame (t = %g s) to the last (t = %g s)\n", mid.time, last.time);
+  std::printf("# columns: measure value\n");
+  std::printf("profile_change %.5f\ncreep_second_half %.5f\n", change, creep);
+  std::printf("height_initial %.6g\nheight_final %.6g\ntoe_initial %.6g\ntoe_final %.6g\n", top0,
+              top1, toe0, toe1);
+  std::printf("toe_shift_dx %.3f\nslope_initial_deg %.4g\nslope_final_deg %.4g\nphi_deg %.4g\n",
+              (toe1 - toe0) / dx, slope0, slope1, phi);
+  // Above phi the deposit may end flatter (it runs out by its momentum), never steeper.
+  const double err = below ? change : std::max(0.0, slope1 - phi) / phi;
+  std::printf("relative_error %.5f\n", err);
+  return verdict(err, bound);
+}
+
 int slide(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double t0 = cli.get_double("--from", 0.1);
@@ -343,12 +419,12 @@ int impact(const std::string& dir, sph::cli::Parser& cli) {
 
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_soil", "rest|yield-slump|poiseuille|impact|slide DIR [options]",
+      "validate_soil", "rest|yield-slump|poiseuille|impact|slide|heap DIR [options]",
       "Validation measures of a Bingham soil run in DIR (2.dat, MOVE.MGF, FORCE.DAT).",
       {{"--series", "", "FILE", "write the compared curves to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
-       {"--center", "", "X", "yield-slump: centre of the symmetric deposit [m] (0)"},
-       {"--bed", "", "Y", "yield-slump: bed level [m] (0)"},
+       {"--center", "", "X", "yield-slump, heap: centre of the symmetric deposit [m] (0)"},
+       {"--bed", "", "Y", "yield-slump, heap: bed level [m] (0)"},
        {"--y0", "", "Y", "poiseuille: lower wall line [m]"},
        {"--y1", "", "Y", "poiseuille: upper wall line [m]"},
        {"--x0", "", "X", "poiseuille: start of the measuring window [m]"},
@@ -361,7 +437,7 @@ int body(int argc, char** argv) {
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (rest, yield-slump, poiseuille, impact, slide) and a run folder");
+    cli.problem("expected a case (rest, yield-slump, poiseuille, impact, slide, heap) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
@@ -370,7 +446,8 @@ int body(int argc, char** argv) {
   if (what == "poiseuille") return poiseuille(dir, cli);
   if (what == "impact") return impact(dir, cli);
   if (what == "slide") return slide(dir, cli);
-  cli.problem("unknown case '" + what + "' (rest, yield-slump, poiseuille, impact, slide)");
+  if (what == "heap") return heap(dir, cli);
+  cli.problem("unknown case '" + what + "' (rest, yield-slump, poiseuille, impact, slide, heap)");
   cli.finish();
   return 2;
 }

@@ -101,6 +101,8 @@ std::vector<ParameterField> make_table() {
       {"WALLMU", "wall_viscosity", "-",
        "viscosity of a no-slip wall pair: wall (mu_i + mu_wall, the wall at eta0) or material (2 mu_i, the wall as the material's mirror image)",
        FieldKind::Text, kHydro, false, TEXT(wall_viscosity)},
+      {"VSPLIT", "viscous_split", "-", "implicit viscous step of the projection scheme: after (the pressure correction, then the viscous step over dt, which the yield stress resists whole) or strang (V(dt/2) P V(dt/2), each half with half the body force)",
+       FieldKind::Text, kHydro, false, TEXT(viscous_split)},
       {"PPEDIV", "ppe_divergence", "-", "1: pressure source with div u* (Asai 2012), 0: density only (eq. 2.45)",
        FieldKind::Integer, kHydro, false, INTEGER(ppe_divergence)},
       {"SHIFT", "shifting", "-", "particle shifting A (Lind et al. 2012), 0 = off", FieldKind::Real,
@@ -194,9 +196,8 @@ bool field_applies(const ParameterField& f, Mode m) { return (f.modes & mode_bit
 
 double free_surface_divr_of(const Parameters& p) {
   if (p.free_surface_divr >= 0) return p.free_surface_divr;
-  return p.mode == Mode::Water && p.dimension == 2 && p.scheme == "projection"
-             ? kDefaultFreeSurfaceDivr2
-             : 0.0;
+  const bool projection = p.mode == Mode::Bingham || (p.mode == Mode::Water && p.scheme == "projection");
+  return projection && p.dimension == 2 ? kDefaultFreeSurfaceDivr2 : 0.0;
 }
 
 std::vector<std::string> check_parameters(const Parameters& p) {
@@ -286,6 +287,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
          "must be morris or central");
     need(p.wall_viscosity == "wall" || p.wall_viscosity == "material", "WALLMU",
          "unknown '" + p.wall_viscosity + "' (known: wall, material)");
+    need(p.viscous_split == "after" || p.viscous_split == "strang", "VSPLIT",
+         "unknown '" + p.viscous_split + "' (known: after, strang)");
     need(p.ppe_divergence == 0 || p.ppe_divergence == 1, "PPEDIV", "must be 0 or 1");
     need(p.ppe_alpha >= 0 && p.ppe_alpha <= 1, "PPEALPHA", "must lie in [0, 1]");
     need(p.shifting >= 0 && p.shifting <= 20, "SHIFT", "must lie in [0, 20]");

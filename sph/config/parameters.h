@@ -96,6 +96,9 @@ struct Parameters {
   std::string viscous_solver = "auto";
   std::string viscous_form = "morris";   // or "central" (physics/viscosity_morris.h)
   std::string wall_viscosity = "wall";   // or "material" (physics/viscosity_morris.h)
+  // Where the implicit viscous step stands in the projection scheme (terms/projection_viscosity.h):
+  // "after" the pressure correction, over the whole step, or "strang", V(dt/2) P V(dt/2)
+  std::string viscous_split = "after";
   // Source of the pressure Poisson equation: (div u*)/dt + alpha (rho0 - rho*)/(rho0 dt^2).
   // divergence 0 with alpha 1 is the book's density-invariant source (eq. 2.45); the default
   // mixes in the divergence-free source (Asai et al. 2012) for a smoother pressure.
@@ -196,9 +199,9 @@ bool field_applies(const ParameterField& f, Mode m);
 std::vector<std::string> check_parameters(const Parameters& p);
 
 // The position-divergence limit of the free surface (FSDIVR) a run uses: the given one, or for
-// -1 (not given) 1.5 in 2D water with the projection scheme (Lee et al. 2008 take 1.5 in 2D;
-// docs/validation.md, "Hydrostatic tank") and 0 otherwise, so that a scene, a 2.dat and the
-// book's files without the row run alike.
+// -1 (not given) 1.5 in 2D for water with the projection scheme and for Bingham soil (Lee et
+// al. 2008 take 1.5 in 2D; docs/validation.md, "Hydrostatic tank"; docs/physics-bingham.md) and
+// 0 otherwise, so that a scene, a 2.dat and the book's files without the row run alike.
 constexpr double kDefaultFreeSurfaceDivr2 = 1.5;
 double free_surface_divr_of(const Parameters& p);
 

@@ -19,7 +19,7 @@ enum class ProjectionStage {
   Predictor,    // the intermediate velocity u* from v^n at x^n (body force, viscosity)
   FreeSurface,  // the Dirichlet particles of the pressure equation, at the solve's configuration
   Pressure,     // the pressure (the Poisson solve) and the corrected velocity v^{n+1}
-  Correction,   // what acts on v^{n+1} after the pressure (the implicit viscosity's second half)
+  Correction,   // what acts on v^{n+1} after the pressure (the implicit viscous step)
   Motion,       // the velocity that moves the particles (v^{n+1} unless a term filters it)
   Placement     // corrections of the new positions (shifting, the wall guard)
 };

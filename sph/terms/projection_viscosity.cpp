@@ -10,7 +10,8 @@ template <int D>
 ProjectionViscosityOf<D>::ProjectionViscosityOf(const Parameters& p,
                                                 physics::ViscosityLawOf<D> law,
                                                 std::string law_name)
-    : p_(p), law_(std::move(law)), law_name_(std::move(law_name)) {
+    : p_(p), law_(std::move(law)), law_name_(std::move(law_name)),
+      after_(p.viscous_split != "strang") {
   if (p.mode == Mode::Bingham && p.wall_friction > 0)
     tan_delta_ = std::tan(p.wall_friction * 3.14159265358979323846 / 180.0);
 }
@@ -25,6 +26,8 @@ std::string ProjectionViscosityOf<D>::describe() const {
   if (tan_delta_ > 0)
     t += "; Coulomb walls, friction angle " + std::to_string(p_.wall_friction).substr(0, 5) +
          " deg: tangential wall force <= tan(delta) N";
+  t += after_ ? "; past 0.125 h^2/nu implicit, after the pressure correction, over dt"
+              : "; past 0.125 h^2/nu implicit, V(dt/2) P V(dt/2)";
   return t;
 }
 
@@ -50,7 +53,7 @@ physics::ViscosityInputOf<D> ProjectionViscosityOf<D>::input(ProjectionStepOf<D>
 template <int D>
 void ProjectionViscosityOf<D>::apply(ProjectionStage stage, ProjectionStepOf<D>& st) {
   if (stage == ProjectionStage::Predictor) predictor(st);
-  else if (stage == ProjectionStage::Correction && implicit_used_) second_half(st);
+  else if (stage == ProjectionStage::Correction && implicit_used_) after_projection(st);
 }
 
 template <int D>
@@ -67,6 +70,12 @@ void ProjectionViscosityOf<D>::predictor(ProjectionStepOf<D>& st) {
     physics::add_viscous_acceleration(vin, acc_, st.gauges);
     for (int i = 0; i < n; ++i)
       st.ustar[i] = s.is_boundary(i) ? s.v[i] : s.v[i] + (acc_[i] + st.g) * dt;
+    return;
+  }
+  if (after_) {
+    // The body force alone here; the viscous step follows the pressure correction, and acts
+    // on a velocity that carries g (a flow driven past yield, Poiseuille, starts from it).
+    for (int i = 0; i < n; ++i) st.ustar[i] = s.is_boundary(i) ? s.v[i] : s.v[i] + st.g * dt;
     return;
   }
   // Strang splitting V(dt/2) P(dt) V(dt/2): half the viscous step (with half the body force)
@@ -87,21 +96,33 @@ void ProjectionViscosityOf<D>::predictor(ProjectionStepOf<D>& st) {
 }
 
 template <int D>
-void ProjectionViscosityOf<D>::second_half(ProjectionStepOf<D>& st) {
+void ProjectionViscosityOf<D>::after_projection(ProjectionStepOf<D>& st) {
   auto& s = st.s;
   const int n = s.size();
   const bool coulomb = tan_delta_ > 0;
   if (coulomb) {
     physics::coulomb_wall_drag(s, st.pairs, st.rho, s.p, tan_delta_, drag_);
-    drag_.impulse_factor = 2.0;  // the drag of the whole step, in this half
+    drag_.impulse_factor = after_ ? 1.0 : 2.0;  // the drag of the whole step, in this solve
   }
   const physics::ViscosityInputOf<D> vin = input(st, coulomb ? &drag_ : nullptr);
-  for (int i = 0; i < n; ++i)
-    if (!s.is_boundary(i)) st.vnew[i] += st.g * (0.5 * st.dt);
-  auto stats = solver_.step(vin, 0.5 * st.dt, 1e-8, 5000, st.vnew);
+  if (!after_)
+    for (int i = 0; i < n; ++i)
+      if (!s.is_boundary(i)) st.vnew[i] += st.g * (0.5 * st.dt);
+  auto stats = solver_.step(vin, (after_ ? 1.0 : 0.5) * st.dt, 1e-8, 5000, st.vnew);
   st.report.amg_setups += stats.amg_setup;
   if (coulomb && st.gauges) physics::add_wall_drag_gauge_force(drag_, st.vnew, *st.gauges);
-  st.report.implicit_iterations = std::max(st.report.implicit_iterations, stats.iterations);
+  if (after_) {
+    st.report.implicit_iterations = stats.iterations;
+    // The gauges feel the viscous force of the step's implicit velocities.
+    if (st.gauges) {
+      s.v.swap(st.vnew);
+      acc_.assign(n, V{});
+      physics::add_viscous_acceleration(vin, acc_, st.gauges);
+      s.v.swap(st.vnew);
+    }
+  } else {
+    st.report.implicit_iterations = std::max(st.report.implicit_iterations, stats.iterations);
+  }
 }
 
 template class ProjectionViscosityOf<2>;

@@ -61,7 +61,10 @@ TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
   EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
   p.dimension = 2;
   p.mode = sph::Mode::Bingham;
+  EXPECT_EQ(sph::free_surface_divr_of(p), sph::kDefaultFreeSurfaceDivr2);
+  p.dimension = 3;
   EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
+  p.dimension = 2;
   p.free_surface_divr = 1.2;
   EXPECT_EQ(sph::free_surface_divr_of(p), 1.2);
   p.mode = sph::Mode::Water;

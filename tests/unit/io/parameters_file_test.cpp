@@ -70,6 +70,7 @@ sph::Parameters distinct(sph::Mode mode) {
   p.amg_reuse = 7;
   p.viscous_form = "central";
   p.wall_viscosity = "material";
+  p.viscous_split = "strang";
   p.sound_speed = 31.25;
   p.tait_gamma = 6.5;
   p.density_diffusion = 0.125;

@@ -122,5 +122,5 @@ TEST(SceneFile, WaterDefaultsFollowTheDimension) {
   EXPECT_EQ(p3p.free_surface_divr, 0.0);
   auto pb = parse("mode bingham\ndensity 1800\ncohesion 100\nfriction_angle 0\nspacing 0.01\n"
                   "steps 10\ndt 1e-3\n" + mat).params;
-  EXPECT_EQ(pb.free_surface_divr, 0.0);
+  EXPECT_EQ(pb.free_surface_divr, sph::kDefaultFreeSurfaceDivr2);
 }

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@
 #include "sph/kernels/kernels.h"
 #include "sph/model/initial_state.h"
 #include "sph/neighbors/cell_search.h"
+#include "sph/physics/bingham_uzuoka1998.h"
 #include "sph/physics/density_summation.h"
 #include "sph/schemes/projection_isph.h"
 
@@ -160,4 +163,45 @@ TEST(ProjectionTerms, OneStepOfATankAtRestIsHydrostatic) {
   // The first row sits half a spacing above the floor: rho g (H - dx / 2).
   EXPECT_NEAR(p_floor / count, 1000.0 * 9.81 * 0.095, 0.05 * 1000.0 * 9.81 * 0.095);
   EXPECT_LT(vmax, 0.01 * std::sqrt(9.81 * 0.1));
+}
+
+// A cohesionless heap below its friction angle (slopes 20 deg, phi 30 deg, 2 cm): with the
+// implicit viscous step after the projection (VSPLIT after) the yield stress resists the
+// step's net force, g and the pressure gradient together, and the heap comes to rest; with the
+// Strang split V P V the second half adds half a step of g that no pressure balances, its
+// strain rate keeps the viscosity off its cap, and the heap creeps (docs/physics-bingham.md).
+TEST(ProjectionTerms, AHeapBelowItsFrictionAngleRestsWithTheViscousStepAfterTheProjection) {
+  auto creep = [](const std::string& split) {
+    const std::string text =
+        "mode bingham\ndensity 2000\nviscosity 1\ncohesion 0\nfriction_angle 30\n"
+        "eta_max 1e8\nspacing 0.02\nsmoothing_length 0.02\nsteps 1\ndt 0.005\n"
+        "gravity 0 -9.81\nviscous_split " + split +
+        "\nboundary bed layers 3\n -0.8 0.2\n -0.8 0\n 0.8 0\n 0.8 0.2\nend\n"
+        "material 1 soil\n -0.5 0\n 0.5 0\n 0 0.182\nend\n";
+    sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", text));
+    Built b{d.params, d.particles};
+    sph::model::initial_state(b.s, b.p);
+    const auto kernel = kernel_of(b.p);
+    sph::schemes::ProjectionISPHOf<2> scheme(b.p, kernel, sph::physics::bingham_viscosity<2>(b.p),
+                                            "Bingham");
+    scheme.prepare(b.s, 0.0);
+    // 1 s to settle, then the mean displacement over the next 0.5 s.
+    std::vector<sph::Vec2> x1;
+    for (long step = 1; step <= 300; ++step) {
+      if (step == 201) x1 = b.s.x;
+      sph::schemes::StepReport report;
+      scheme.advance(b.s, b.p.dt, step, (step - 1) * b.p.dt, report);
+    }
+    // The mean over the heap: a toe particle may still slide (the lattice's corner).
+    double moved = 0.0;
+    int n = 0;
+    for (int i = 0; i < b.s.size(); ++i)
+      if (!b.s.is_boundary(i)) moved += sph::norm(b.s.x[i] - x1[i]), ++n;
+    return moved / n / b.p.spacing;
+  };
+  const double after = creep("after"), strang = creep("strang");
+  std::printf("mean displacement from 1 s to 1.5 s / dx: after %.3g, strang %.3g\n", after,
+              strang);
+  EXPECT_LT(after, 0.05);   // measured 0.0044 dx
+  EXPECT_GT(strang, 0.1);   // measured 0.39 dx
 }
