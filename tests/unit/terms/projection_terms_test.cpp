@@ -29,17 +29,20 @@ struct Built {
   sph::ParticleSet s;
 };
 
-// A water column 0.1 m deep in a tank, with the given extra scene lines.
-Built tank(const std::string& extra) {
-  const std::string text =
-      "mode water\ndensity 1000\nviscosity 1e-3\nspacing 0.01\nsteps 1\ndt 1e-3\n"
-      "gravity 0 -9.81\n" + extra +
-      "\nboundary tank layers 3\n 0 0.2\n 0 0\n 0.2 0\n 0.2 0.2\nend\n"
-      "material 1 water\n 0 0\n 0.2 0\n 0.2 0.1\n 0 0.1\nend\n";
-  sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", text));
+// The particles and parameters of a scene, in their initial state (fc).
+Built built(const std::string& scene) {
+  sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", scene));
   Built b{d.params, d.particles};
   sph::model::initial_state(b.s, b.p);
   return b;
+}
+
+// A water column 0.1 m deep in a tank, with the given extra scene lines.
+Built tank(const std::string& extra) {
+  return built("mode water\ndensity 1000\nviscosity 1e-3\nspacing 0.01\nsteps 1\ndt 1e-3\n"
+               "gravity 0 -9.81\n" + extra +
+               "\nboundary tank layers 3\n 0 0.2\n 0 0\n 0.2 0\n 0.2 0.2\nend\n"
+               "material 1 water\n 0 0\n 0.2 0\n 0.2 0.1\n 0 0.1\nend\n");
 }
 
 sph::terms::ProjectionTermListOf<2> list(const Built& b, const sph::kernels::Kernel2& kernel) {
@@ -172,15 +175,12 @@ TEST(ProjectionTerms, OneStepOfATankAtRestIsHydrostatic) {
 // strain rate keeps the viscosity off its cap, and the heap creeps (docs/physics-bingham.md).
 TEST(ProjectionTerms, AHeapBelowItsFrictionAngleRestsWithTheViscousStepAfterTheProjection) {
   auto creep = [](const std::string& split) {
-    const std::string text =
+    Built b = built(
         "mode bingham\ndensity 2000\nviscosity 1\ncohesion 0\nfriction_angle 30\n"
         "eta_max 1e8\nspacing 0.02\nsmoothing_length 0.02\nsteps 1\ndt 0.005\n"
         "gravity 0 -9.81\nviscous_split " + split +
         "\nboundary bed layers 3\n -0.8 0.2\n -0.8 0\n 0.8 0\n 0.8 0.2\nend\n"
-        "material 1 soil\n -0.5 0\n 0.5 0\n 0 0.182\nend\n";
-    sph::geometry::Discretization d = sph::geometry::discretize(sph::io::parse_scene("t", text));
-    Built b{d.params, d.particles};
-    sph::model::initial_state(b.s, b.p);
+        "material 1 soil\n -0.5 0\n 0.5 0\n 0 0.182\nend\n");
     const auto kernel = kernel_of(b.p);
     sph::schemes::ProjectionISPHOf<2> scheme(b.p, kernel, sph::physics::bingham_viscosity<2>(b.p),
                                             "Bingham");
