@@ -3,15 +3,16 @@
 # a 15 deg slope onto a flat, Coulomb bed friction 10 deg, `viscous_form central`. Its centre of
 # mass (RUNOUT.DAT; least-squares parabolas over the frames on the slope and on the flat):
 #  - rigid (c = 100 kPa): accelerates on the slope at g (sin 15 - cos 15 tan 10) within 5 %
-#    (measured -3.8 %), decelerates on the flat at g tan 10 within 10 % (+4.0 %), and its reach
-#    lies within 10 % of the energy line H / tan 10 (the bound; measured -6.8 %) and
-#    within 7 % of the point mass that keeps cos^2 15 of its kinetic energy at the toe (-4.6 %);
-#  - frictional (c = 0, phi = 40 deg): slope and flat within 5 % (+0.8 %, -1.1 %), reach within
-#    12 % of the line (-9.2 %: the mass also loses energy inside itself at the toe) and within
-#    10 % of the point mass with the toe loss (-7.1 %);
+#    (measured -4.1 %), decelerates on the flat at g tan 10 within 10 % (+4.2 %), and its reach
+#    lies within 10 % of the energy line H / tan 10 (the bound; measured -7.0 %) and
+#    within 7 % of the point mass that keeps cos^2 15 of its kinetic energy at the toe (-4.8 %);
+#  - frictional (c = 0, phi = 40 deg): slope and flat within 5 % (+4.0 %, -2.4 %), reach within
+#    12 % of the line (-7.5 %: the mass also loses energy inside itself at the toe) and within
+#    10 % of the point mass with the toe loss (-5.3 %);
 #  - in 3D (data/energy-line-3d: the rigid block over the profile extruded 0.2 m across y, 2 cm,
-#    `viscous_form central`): the bounds of the 2D rigid block, slope 5 % (measured +1.7 %),
-#    flat 10 % (-4.0 %), line 10 % (-3.5 %), point mass with the toe loss 7 % (-1.2 %).
+#    `viscous_form central`): the bounds of the 2D rigid block, slope 5 % (measured +2.0 %),
+#    flat 10 % (-3.8 %), line 10 % (-3.6 %), point mass with the toe loss 7 % (-1.3 %).
+#  (Measured with the implicit viscous step after the projection, 2026-12-25.)
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-energy-line.XXXXXX")
