@@ -187,15 +187,6 @@ int yield_slump(const std::string& dir, sph::cli::Parser& cli) {
   return verdict(std::max(err, std::abs(L - L_ref) / L_ref), bound);
 }
 
-// The heap folded about its centre line: the surface height of each column of width dx from the
-// centre outwards (the higher of the two sides).
-std::vector<double> folded_heights(const Frame& f, double xc, double dx, int cols, double bed) {
-  std::vector<Vec2> folded;
-  folded.reserve(f.x.size());
-  for (const Vec2& p : f.x) folded.push_back({xc + std::abs(p.x - xc), p.y});
-  return sph::analysis::column_heights(folded, xc, dx, cols, bed);
-}
-
 int heap(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double xc = cli.get_double("--center", 0.0);
@@ -218,9 +209,10 @@ int heap(const std::string& dir, sph::cli::Parser& cli) {
   };
   const double toe0 = toe(first), toe1 = toe(last);
   const int cols = static_cast<int>(std::ceil(std::max(toe0, toe1) / dx));
-  const auto h0 = folded_heights(first, xc, dx, cols, bed);
-  const auto hm = folded_heights(mid, xc, dx, cols, bed);
-  const auto h1 = folded_heights(last, xc, dx, cols, bed);
+  // The heap folded about its centre line (the higher of the two sides in each column).
+  const auto h0 = sph::analysis::folded_column_heights(first.x, xc, dx, cols, bed);
+  const auto hm = sph::analysis::folded_column_heights(mid.x, xc, dx, cols, bed);
+  const auto h1 = sph::analysis::folded_column_heights(last.x, xc, dx, cols, bed);
   const double top0 = *std::max_element(h0.begin(), h0.end());
   const double top1 = *std::max_element(h1.begin(), h1.end());
   // Profile changes over the initial footprint, as a share of the initial height.

@@ -36,4 +36,12 @@ std::vector<double> column_heights(const std::vector<Vec2>& x, double x0, double
   return h;
 }
 
+std::vector<double> folded_column_heights(const std::vector<Vec2>& x, double xc, double dx,
+                                          int columns, double bed_y) {
+  std::vector<Vec2> folded;
+  folded.reserve(x.size());
+  for (const Vec2& p : x) folded.push_back({xc + std::abs(p.x - xc), p.y});
+  return column_heights(folded, xc, dx, columns, bed_y);
+}
+
 }  // namespace sph::analysis

@@ -31,4 +31,9 @@ double sliding_block_acceleration(double g_along, double g_normal, double tan_de
 std::vector<double> column_heights(const std::vector<Vec2>& x, double x0, double dx, int columns,
                                    double bed_y = 0.0);
 
+// The same for a deposit symmetric about x = xc, folded onto its right half: column c covers
+// |x - xc| in [c dx, (c+1) dx), and takes the higher of the two sides.
+std::vector<double> folded_column_heights(const std::vector<Vec2>& x, double xc, double dx,
+                                          int columns, double bed_y = 0.0);
+
 }  // namespace sph::analysis
