@@ -566,11 +566,12 @@ Scene parse(const RecordFile& file) {
   // (docs/validation-3d.md). Set before the free-surface default, which depends on it.
   if (p.mode == Mode::Water && p.dimension == 3 && !given.count("scheme"))
     p.scheme = "weakly-compressible";
-  // 2D water in the projection scheme flags its free surface by the position divergence as
-  // well as by density (physics/free_surface.h): with the density criterion alone the surface
-  // flags flicker and the whole column's pressure jumps (docs/validation.md, "Hydrostatic
-  // tank"). Bingham soil and 3D keep the book's criterion unless the scene asks. Resolved
-  // here, so that 2.dat states the value the run takes.
+  // 2D water in the projection scheme and 2D Bingham soil flag their free surface by the
+  // position divergence as well as by density (physics/free_surface.h): with the density
+  // criterion alone the surface flags flicker and the whole column's pressure jumps
+  // (docs/validation.md, "Hydrostatic tank"), and a lone soil particle at a wall can take a
+  // pressure that throws it out (docs/validation-bingham.md). 3D keeps the book's criterion
+  // unless the scene asks. Resolved here, so that 2.dat states the value the run takes.
   p.free_surface_divr = free_surface_divr_of(p);
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;
