@@ -1,7 +1,7 @@
 #pragma once
 // The free-surface particles of the projection scheme: where the pressure equation takes its
 // Dirichlet condition p = 0. By density (book eq. 2.115: rho < beta rho0, FSBETA) and, where
-// FSDIVR > 0 (the scene default for 2D water, 1.5), also by the divergence of the position (Lee
+// FSDIVR > 0 (1.5 by default in 2D, for water and Bingham soil), also by the divergence of the position (Lee
 // et al. 2008, physics/free_surface.h) where the particle is not compressed. Both act in the
 // FreeSurface stage, on the solve's configuration.
 #include "sph/terms/projection_term.h"

@@ -85,14 +85,19 @@ void ProjectionViscosityOf<D>::predictor(ProjectionStepOf<D>& st) {
   auto stats = solver_.step(vin, 0.5 * dt, 1e-8, 5000, st.ustar);
   st.report.implicit_iterations = stats.iterations;
   st.report.amg_setups += stats.amg_setup;
-  // The gauges feel the viscous force of the implicit velocities.
-  if (st.gauges) {
-    std::vector<V> saved = s.v;
-    s.v = st.ustar;
-    std::vector<V> tmp(n);
-    physics::add_viscous_acceleration(vin, tmp, st.gauges);
-    s.v = saved;
-  }
+  if (st.gauges) add_gauge_viscous_force(vin, st.ustar, st);
+}
+
+template <int D>
+void ProjectionViscosityOf<D>::add_gauge_viscous_force(const physics::ViscosityInputOf<D>& vin,
+                                                       std::vector<V>& u,
+                                                       ProjectionStepOf<D>& st) {
+  // The viscous term reads the particles' velocities: u stands in for them (swapped, not
+  // copied), and acc_ takes the accelerations, which only the gauges' sums are wanted from.
+  st.s.v.swap(u);
+  acc_.assign(st.s.size(), V{});
+  physics::add_viscous_acceleration(vin, acc_, st.gauges);
+  st.s.v.swap(u);
 }
 
 template <int D>
@@ -113,13 +118,7 @@ void ProjectionViscosityOf<D>::after_projection(ProjectionStepOf<D>& st) {
   if (coulomb && st.gauges) physics::add_wall_drag_gauge_force(drag_, st.vnew, *st.gauges);
   if (after_) {
     st.report.implicit_iterations = stats.iterations;
-    // The gauges feel the viscous force of the step's implicit velocities.
-    if (st.gauges) {
-      s.v.swap(st.vnew);
-      acc_.assign(n, V{});
-      physics::add_viscous_acceleration(vin, acc_, st.gauges);
-      s.v.swap(st.vnew);
-    }
+    if (st.gauges) add_gauge_viscous_force(vin, st.vnew, st);
   } else {
     st.report.implicit_iterations = std::max(st.report.implicit_iterations, stats.iterations);
   }

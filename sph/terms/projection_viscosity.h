@@ -39,6 +39,10 @@ class ProjectionViscosityOf : public ProjectionTermOf<D> {
   void predictor(ProjectionStepOf<D>& st);
   // The implicit step after the pressure correction: over dt (after) or its second half (strang).
   void after_projection(ProjectionStepOf<D>& st);
+  // Adds to the gauges the viscous force of the implicit velocities u (the step's after the
+  // solve, or the first half's with the Strang split).
+  void add_gauge_viscous_force(const physics::ViscosityInputOf<D>& vin, std::vector<V>& u,
+                               ProjectionStepOf<D>& st);
 
   const Parameters& p_;
   physics::ViscosityLawOf<D> law_;
