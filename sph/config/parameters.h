@@ -40,7 +40,7 @@ struct Parameters {
   double checkpoint_minutes = 10.0;
   long checkpoint_every = 0;
   long vtk = 0;                     // 1: ParaView frames (MOVE.pvd, MOVE_NNNNN.vtu) beside MOVE.MGF
-  long stop_on_warning = 0;         // 1: a health warning (particle pairing) stops the run
+  long stop_on_warning = 0;         // 1: a health warning (run/energy_speed.h, run/health_check.h, the scheme's) stops the run
   double stop_at_rest = 0.0;        // end once kinetic energy < this fraction of its peak (0: off)
   // Loading of the container (physics/body_force.h; book 6.2.1 shaking, 6.3 tilt): gravity turned
   // by `tilt` degrees from tilt_time over tilt_ramp seconds, less a base acceleration

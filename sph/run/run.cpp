@@ -20,6 +20,7 @@
 #include "sph/output/move_file.h"
 #include "sph/output/step_file.h"
 #include "sph/output/vtk_file.h"
+#include "sph/run/energy_speed.h"
 #include "sph/run/health_check.h"
 #include "sph/run/interrupt.h"
 #include "sph/run/status.h"
@@ -227,6 +228,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
   // kernel support. A particle beyond it has left every wall behind.
   Box<D> box;
   for (int i = 0; i < n; ++i) box.add(s.x[i]);
+  const Box<D> extent = box;
   box.grow(0.5 * box.largest_side() + 10.0 * p.smoothing_length);
   // A 3D run with an open domain (OUTFLOW 1, e.g. a terrain): material that passes the plan
   // extent of the walls has left the ground it could flow on, and leaves at once instead of
@@ -243,6 +245,33 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         }
     }
   }
+
+  // The speed the scene's energy allows (run/energy_speed.h): within the walls' extent, or
+  // with OUTFLOW within the whole domain the material may leave by.
+  const physics::BodyForceOf<D> body(p);
+  const EnergySpeed energy = p.outflow ? energy_speed<D>(s, box.lo, box.hi, body, start.time)
+                                       : energy_speed<D>(s, extent.lo, extent.hi, body, start.time);
+  // A scene with no gravity, no initial speed and no moving wall has no scale to judge by
+  // (its motion comes from initial stresses): the check is left out.
+  const double warn_speed =
+      energy.speed() > 0 ? kEnergySpeedWarnFactor * energy.speed() : std::numeric_limits<double>::infinity();
+  sum.energy_speed = energy.speed();
+  if (log) {
+    *log << opt.caller << ": the energy allows " << energy.speed() << " m/s (start " << energy.initial
+         << " m/s, a fall of " << energy.fall << " m, walls " << energy.walls << " m/s); ";
+    if (energy.speed() > 0)
+      *log << "a material particle above " << warn_speed << " m/s is warned of\n";
+    else
+      *log << "no speed check\n";
+  }
+  // The fastest material particle above warn_speed since the last frame.
+  struct Fast {
+    double speed = 0.0, time = 0.0;
+    int id = 0;
+    V x;
+  } fast;
+  double last_fast = 0.0;   // its speed at the last warning
+  double max_v2 = 0.0;      // the fastest material particle's speed squared, over the run
 
   std::vector<int> track_index;
   for (const Track& t : p.tracks) {
@@ -396,8 +425,11 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
       double kinetic = 0.0;
       for (int i = 0; i < n; ++i) {
         if (s.is_boundary(i)) continue;
-        sum.max_velocity = std::max(sum.max_velocity, norm(s.v[i]));
-        kinetic += 0.5 * s.m[i] * norm2(s.v[i]);
+        const double v2 = norm2(s.v[i]);
+        max_v2 = std::max(max_v2, v2);
+        kinetic += 0.5 * s.m[i] * v2;
+        if (v2 > warn_speed * warn_speed && v2 > fast.speed * fast.speed)
+          fast = {std::sqrt(v2), time, s.id[i], s.x[i]};
         if (box.contains(s.x[i])) continue;
         if (!p.outflow) {
           std::ostringstream os;
@@ -434,6 +466,23 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
           if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);
         write_output();
         scheme_health_check(*scheme, s, p, opt, step, time, sum, last_level);
+        if (fast.speed > 0 && fast.speed >= 2.0 * last_fast) {
+          last_fast = fast.speed;
+          std::ostringstream os;
+          os << "a material particle reached " << fast.speed << " m/s, "
+             << fast.speed / energy.speed() << " times the " << energy.speed()
+             << " m/s the scene's energy allows (particle " << fast.id << " at t = " << fast.time
+             << " s, x = " << point_text<D>(fast.x)
+             << "): the scheme made energy there, and the material near it is not to be trusted ("
+             << (is_elastoplastic(p.mode)
+                     ? "in a solid: the tensile instability, raise artificial_stress (0.3-1.0) or set "
+                       "gradient_correction 1; or a step too large for the stiffness, reduce DT"
+                     : "in a flow: a pressure spike on a particle alone at a wall or a free surface, "
+                       "or a step too large for the forces; reduce DT, check the free surface there")
+             << ")";
+          warn(p, opt, step, time, sum, os.str());
+        }
+        fast = Fast{};
         if (force && force_time > 0) {
           for (V& f : force_sum) f = f / force_time;
           force->write(step, time, force_sum);
@@ -478,6 +527,7 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
     throw;
   }
   sum.wall = std::chrono::duration<double>(clock::now() - t0).count();
+  sum.max_velocity = std::sqrt(max_v2);
   sum.simulated = time - start.time;
   sum.particle_steps_per_second = sum.wall > 0 ? particle_steps / sum.wall : 0.0;
   sum.mean_solver_iterations = solver_calls ? double(solver_its) / solver_calls : 0.0;
@@ -496,17 +546,17 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
                        opt.provenance);
   if (!sum.interrupted_by) status.finished(step, time, sum.wall);
   if (log) {
-    char line[512];
+    char line[768];
     std::snprintf(line, sizeof line,
                   "summary: steps %ld  sub-steps %ld  simulated %.4g s  wall %.3f s  "
                   "particle-steps/s %.4g  max velocity %.4g m/s  front x %.5g m  "
                   "solver iterations/step %.1f  pressure solve ms/step %.3g  AMG setups %ld  implicit viscous steps %ld  viscous iterations/step %.1f  wall corrections %ld  "
-                  "frames %d  peak memory %.1f MiB  step/bound %.3f  warnings %d  checkpoints %d\n",
+                  "frames %d  peak memory %.1f MiB  step/bound %.3f  speed/energy bound %.3f  warnings %d  checkpoints %d\n",
                   sum.steps, sum.substeps, sum.simulated, sum.wall, sum.particle_steps_per_second,
                   sum.max_velocity, sum.front, sum.mean_solver_iterations,
                   1e3 * sum.mean_solver_seconds, sum.amg_setups, sum.implicit_steps,
                   sum.mean_viscous_iterations, sum.wall_corrections, sum.frames, peak_memory_mib(), sum.worst_step_ratio,
-                  sum.warnings, sum.checkpoints);
+                  sum.energy_speed > 0 ? sum.max_velocity / sum.energy_speed : 0.0, sum.warnings, sum.checkpoints);
     *log << line;
     if (p.outflow)
       *log << "outflow: " << sum.outflow_particles << " particles left the domain, "

@@ -35,6 +35,7 @@ struct RunSummary {
   double wall = 0.0;            // [s]
   double particle_steps_per_second = 0.0;
   double max_velocity = 0.0;    // over the run, material particles [m/s]
+  double energy_speed = 0.0;    // the speed the scene's energy allows (run/energy_speed.h) [m/s]
   double front = 0.0;           // largest x of a material particle at the end [m]
   double mean_solver_iterations = 0.0;
   double mean_solver_seconds = 0.0;  // wall time of a pressure solve, mean over the steps

@@ -1,8 +1,9 @@
 #!/bin/sh
 # Runs one scene of data/ through discretize, fc and dlsph in a fresh folder and checks the
 # outputs exist and hold no NaN, and that FORCE.DAT is written exactly when the scene has
-# gauges. The diffs against stored outputs are the reference.* tests (reference.sh). A scene
-# with a test-steps file runs that many steps only.
+# gauges, and that the run gave no health warning but those its expected-warnings names. The
+# diffs against stored outputs are the reference.* tests (reference.sh). A scene with a
+# test-steps file runs that many steps only.
 # usage: run_scene.sh BUILD_DIR SOURCE_DIR SCENE
 set -eu
 B=$1; S=$2; SCENE=$3
@@ -14,7 +15,22 @@ trap 'rm -rf "$W"' EXIT
 # run is in make bench).
 STEPS=""
 [ -f "$S/data/$SCENE/test-steps" ] && STEPS="--steps $(cat "$S/data/$SCENE/test-steps")"
-"$B/dlsph" -C "$W" -q $STEPS
+"$B/dlsph" -C "$W" -q $STEPS 2> "$W/dlsph.err" || { cat "$W/dlsph.err"; exit 1; }
+cat "$W/dlsph.err" >&2
+# A shipped scene runs without a health warning, or names the one it is known to give in
+# expected-warnings (grep -E patterns, '#' comments saying why): each warning must match a
+# pattern and each pattern a warning, so that a mended scene drops its file.
+grep 'warning:' "$W/dlsph.err" > "$W/warnings" || true
+E="$S/data/$SCENE/expected-warnings"
+if [ -f "$E" ]; then
+  grep -v '^#' "$E" | grep -v '^ *$' > "$W/patterns"
+  if grep -Evf "$W/patterns" "$W/warnings"; then echo "a warning expected-warnings does not name"; exit 1; fi
+  while IFS= read -r pat; do
+    grep -Eq "$pat" "$W/warnings" || { echo "expected-warnings: no warning matches '$pat' (mended? drop it)"; exit 1; }
+  done < "$W/patterns"
+elif [ -s "$W/warnings" ]; then
+  echo "the run warned (a shipped scene must run without a health warning, or say why in expected-warnings)"; exit 1
+fi
 for f in 1.dat 2.dat FC.DAT STEP.DAT MOVE.MGF RESTART.DAT; do
   test -s "$W/$f" || { echo "missing output $f"; exit 1; }
 done

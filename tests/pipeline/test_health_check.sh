@@ -5,7 +5,8 @@
 # without a word. Now:
 #  - it warns on stderr, also with -q, naming the step, the share of paired particles and
 #    the likely cause, and the summary counts the warnings;
-#  - with stop_on_warning 1 it stops with a non-zero status and the same cause;
+#  - the speed check of every mode (run/energy_speed.h) warns of it too, no later;
+#  - with stop_on_warning 1 it stops with a non-zero status, naming the cause;
 #  - the book's settings (artificial stress 0.3, Table 4.6) to gamma = 0.6 give no warning.
 set -eu
 B=$1; S=$2
@@ -24,7 +25,14 @@ grep -q "warning: step" "$W/quiet.log" || fail "-q hides the warning"
 if run_scene "$B" "$S/data/shear-elastic/scene.txt" "$W/stop" artificial_stress=0 steps=2000 output_every=250 stop_on_warning=1; then
   fail "stop_on_warning 1 did not stop the run"
 fi
-grep -q "stopped: step .*tensile instability.*STOPWARN 1" "$W/stop/dlsph.log" || fail "the stop does not name the cause"
+# The speed check (run/energy_speed.h) sees the same instability first: a particle at 8 times
+# what the frame's speed allows by gamma 0.15, before the pairing passes 2 % at gamma 0.175.
+grep -q "stopped: step .*\(tensile instability\|a material particle reached\).*STOPWARN 1" "$W/stop/dlsph.log" ||
+  fail "the stop does not name the cause"
+sw=$(sed -n 's/.*warning: step \([0-9]*\) .*a material particle reached.*/\1/p' "$W/bad/dlsph.log" | head -1)
+pw=$(sed -n 's/.*warning: step \([0-9]*\) .*tensile instability.*/\1/p' "$W/bad/dlsph.log" | head -1)
+echo "speed warning at step ${sw:-none}, pairing warning at step $pw"
+[ -n "$sw" ] && [ "$sw" -le "$pw" ] || fail "the speed check does not see the instability by the pairing's step"
 run_scene "$B" "$S/data/shear-elastic/scene.txt" "$W/good" || fail "book settings"
 grep -q "warnings 0" "$W/good/dlsph.log" || fail "the book's settings warn: $(grep -m1 warning "$W/good/dlsph.log")"
 echo "health check: ok"
