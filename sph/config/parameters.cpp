@@ -84,6 +84,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kHydro, false, REAL(free_surface_beta)},
       {"FSDIVR", "free_surface_divr", "-", "also free where the position divergence div r is below this (Lee et al. 2008), 0 = density alone",
        FieldKind::Real, kHydro, false, REAL(free_surface_divr)},
+      {"FSDEPTH", "free_surface_depth", "dx", "the free-surface particles take the pressure rho0 |g| FSDEPTH dx of this depth below the surface, 0 = p = 0 (the book); -1 = by the mode",
+       FieldKind::Real, kHydro, false, REAL(free_surface_depth)},
       {"XSPH", "xsph", "-", "XSPH factor chi (eq. 2.116), 0 = off", FieldKind::Real, kHydro,
        false, REAL(xsph)},
       {"BETAMAX", "noslip_beta_max", "-", "no-slip wall factor cap (eq. 2.120)",
@@ -200,6 +202,11 @@ double free_surface_divr_of(const Parameters& p) {
   return projection && p.dimension == 2 ? kDefaultFreeSurfaceDivr2 : 0.0;
 }
 
+double free_surface_depth_of(const Parameters& p) {
+  if (p.free_surface_depth >= 0) return p.free_surface_depth;
+  return p.mode == Mode::Bingham && p.dimension == 3 ? kDefaultFreeSurfaceDepth3 : 0.0;
+}
+
 std::vector<std::string> check_parameters(const Parameters& p) {
   std::vector<std::string> bad;
   auto need = [&](bool ok, const char* key, const std::string& what) {
@@ -277,6 +284,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.free_surface_beta > 0 && p.free_surface_beta < 1, "BETA", "must lie in (0, 1)");
     need(p.free_surface_divr == -1 || (p.free_surface_divr >= 0 && p.free_surface_divr < p.dimension),
          "FSDIVR", "must lie in [0, NDIM) (div r is NDIM inside the fluid), or be -1 (by the mode)");
+    need(p.free_surface_depth == -1 || (p.free_surface_depth >= 0 && p.free_surface_depth <= 2),
+         "FSDEPTH", "must lie in [0, 2] spacings, or be -1 (by the mode)");
     need(p.xsph >= 0 && p.xsph <= 1, "XSPH", "must lie in [0, 1]");
     need(p.noslip_beta_max >= 1, "BETAMAX", "must be at least 1");
     need(p.ppe_tolerance > 0 && p.ppe_tolerance < 1, "PPETOL", "must lie in (0, 1)");

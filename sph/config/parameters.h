@@ -82,6 +82,10 @@ struct Parameters {
   // surface); 0: the book's density criterion alone (physics/free_surface.h); -1: by the mode,
   // free_surface_divr_of() below
   double free_surface_divr = -1.0;
+  // The pressure of the free-surface particles, as the depth below the free surface it is
+  // taken at, in spacings: p = rho0 |g| depth dx (0: p = 0, the book); -1: by the mode,
+  // free_surface_depth_of() below
+  double free_surface_depth = -1.0;
   double xsph = 0.0;                // chi of eq. 2.116 (0: off)
   double noslip_beta_max = 1.5;     // eq. 2.120
   double ppe_tolerance = 1.0e-6;    // relative residual of the pressure Poisson solve
@@ -204,5 +208,12 @@ std::vector<std::string> check_parameters(const Parameters& p);
 // 0 otherwise, so that a scene, a 2.dat and the book's files without the row run alike.
 constexpr double kDefaultFreeSurfaceDivr2 = 1.5;
 double free_surface_divr_of(const Parameters& p);
+
+// The depth of the free-surface particles below the free surface (FSDEPTH) a run takes their
+// pressure at: the given one, or for -1 (not given) half a spacing for 3D Bingham soil, whose
+// yield stress c + p tan(phi) the surface rows would otherwise lose (docs/physics-bingham.md,
+// "The free surface's pressure"), and 0 (p = 0, the book) otherwise.
+constexpr double kDefaultFreeSurfaceDepth3 = 0.5;
+double free_surface_depth_of(const Parameters& p);
 
 }  // namespace sph

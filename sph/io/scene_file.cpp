@@ -573,6 +573,7 @@ Scene parse(const RecordFile& file) {
   // pressure that throws it out (docs/validation-bingham.md). 3D keeps the book's criterion
   // unless the scene asks. Resolved here, so that 2.dat states the value the run takes.
   p.free_surface_divr = free_surface_divr_of(p);
+  p.free_surface_depth = free_surface_depth_of(p);
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;
     const double a = slope_deg * 3.14159265358979323846 / 180.0;

@@ -36,7 +36,7 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
   for (int i = 0; i < n; ++i) {
     const bool node = s.is_boundary(i) ? wet_[i] != 0 : !in.free_surface[i];
     if (node) row_[i] = nu++;
-    else p[i] = 0.0;
+    else p[i] = s.is_boundary(i) ? 0.0 : in.surface_pressure;
   }
   st.unknowns = nu;
   if (nu == 0) return st;
@@ -61,7 +61,7 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
     if (ri < 0) continue;
     const double Vi = s.m[i] / rho[i];
     const bool wall = s.is_boundary(i);
-    double diag = 0.0, rhs = 0.0;
+    double diag = 0.0, rhs = 0.0, known = 0.0;
     int t = outer[ri];
     int tdiag = -1;
     for (int k = pl.offset[i]; k < pl.offset[i + 1]; ++k) {
@@ -76,6 +76,8 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
         inner[t] = rj;
         value[t] = -A;
         ++t;
+      } else if (!s.is_boundary(j)) {
+        known += A * p[j];   // a free-surface neighbour's Dirichlet value
       }
       if (wall) rhs += A * in.rho0 * dot(in.g, pl.rij[k]);
     }
@@ -90,7 +92,7 @@ PoissonStats PressurePoisson::solve(const PoissonInputOf<D>& in, double toleranc
     }
     inner[tdiag] = ri;
     value[tdiag] = diag;
-    b[ri] = rhs;
+    b[ri] = in.surface_pressure != 0 ? rhs + known : rhs;
     x[ri] = p[i];
   }
 

@@ -4,7 +4,7 @@
 //   L(p)_i = sum_j V_j 4 / (rho_i + rho_j) (p_i - p_j) r_ij.grad_i W_ij / (r_ij^2 + 0.01 h^2),
 // V_j = m_j / rho_j. Multiplying row i by V_i makes the matrix symmetric (entries
 // V_i V_j 4/(rho_i + rho_j) F_ij), and the Dirichlet condition p = 0 on free-surface particles
-// (eq. 2.115) makes it positive definite, so the book's incomplete-Cholesky conjugate gradient
+// (eq. 2.115; or p = surface_pressure, below) makes it positive definite, so the book's incomplete-Cholesky conjugate gradient
 // (ICCG) applies as it is: IC(0) (physics/conjugate_gradient_ic0.h), in the particle order
 // (the lattice order of discretize keeps neighbours close).
 //
@@ -47,6 +47,9 @@ struct PoissonInputOf {
   Vec<D> g;
   double dt;
   double h;
+  // The pressure of the free-surface particles (their Dirichlet value) [Pa]: 0 (the book), or
+  // rho0 |g| times their depth below the free surface (terms/pressure_projection.h).
+  double surface_pressure = 0.0;
 };
 using PoissonInput = PoissonInputOf<2>;
 

@@ -11,7 +11,8 @@
 namespace sph::terms {
 
 template <int D>
-PressureProjectionOf<D>::PressureProjectionOf(const Parameters& p) : p_(p) {
+PressureProjectionOf<D>::PressureProjectionOf(const Parameters& p)
+    : p_(p), surface_depth_(free_surface_depth_of(p)) {
   poisson_.set_solver(p.ppe_solver, static_cast<int>(p.amg_reuse));
 }
 
@@ -22,7 +23,10 @@ std::string PressureProjectionOf<D>::describe() const {
          (p_.ppe_divergence ? "div u*/dt + " + std::to_string(p_.ppe_alpha).substr(0, 5) +
                                   " x density error (Asai 2012)"
                             : "density error (2.45)") +
-         "; pressure gradient, symmetric form (2.22)";
+         "; pressure gradient, symmetric form (2.22)" +
+         (surface_depth_ > 0 ? "; free-surface particles at p = rho0 |g| " + term_number(surface_depth_) +
+                                   " dx (their depth)"
+                             : std::string());
 }
 
 template <int D>
@@ -37,6 +41,7 @@ void PressureProjectionOf<D>::apply(ProjectionStage stage, ProjectionStepOf<D>& 
   else div_.clear();
   physics::PoissonInputOf<D> pin{s, st.pairs, st.rho, s.free_surface, div_, p_.ppe_alpha,
                                  p_.density, st.g, dt, p_.smoothing_length};
+  pin.surface_pressure = p_.density * norm(st.g) * surface_depth_ * p_.spacing;
   const auto solve_start = std::chrono::steady_clock::now();
   const long setups_before = poisson_.amg_setups();
   physics::PoissonStats ps = poisson_.solve(pin, p_.ppe_tolerance, max_it, s.p);

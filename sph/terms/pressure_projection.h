@@ -5,7 +5,9 @@
 // or CG with BoomerAMG (PPESOLVER), then the corrected velocity v^{n+1} = u* - dt grad p / rho
 // with the symmetric pressure gradient (2.22). Negative pressures are cut to zero (as in MPS,
 // Koshizuka and Oka 1996): a free-surface flow carries no tension, and the truncated support
-// next to the surface otherwise pulls particles into clumps.
+// next to the surface otherwise pulls particles into clumps. The free-surface particles hold
+// p = 0 (eq. 2.115) or, with FSDEPTH, the hydrostatic pressure of their depth below the
+// surface, rho0 |g| FSDEPTH dx.
 #include "sph/config/parameters.h"
 #include "sph/physics/pressure_poisson.h"
 #include "sph/terms/projection_term.h"
@@ -24,6 +26,10 @@ class PressureProjectionOf : public ProjectionTermOf<D> {
 
  private:
   const Parameters& p_;
+  // The free-surface particles' depth below the surface [spacings] (FSDEPTH): their pressure
+  // is rho0 |g| depth dx, the hydrostatic pressure half a spacing down for the default 0.5 of
+  // 3D Bingham soil, instead of the book's 0 (docs/physics-bingham.md).
+  const double surface_depth_;
   physics::PressurePoisson poisson_;
   std::vector<double> div_;
   std::vector<V> ap_;

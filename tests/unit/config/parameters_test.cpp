@@ -85,4 +85,35 @@ TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
   }
 }
 
+// FSDEPTH not given (-1): half a spacing for 3D Bingham soil, 0 (the book's p = 0) otherwise;
+// a given value stands; values outside [0, 2] other than -1 are refused by name.
+TEST(ParameterTable, FreeSurfaceDepthDefaultsByMode) {
+  sph::Parameters p;
+  p.mode = sph::Mode::Bingham;
+  EXPECT_EQ(p.free_surface_depth, -1.0);
+  EXPECT_EQ(sph::free_surface_depth_of(p), 0.0);
+  p.dimension = 3;
+  EXPECT_EQ(sph::free_surface_depth_of(p), sph::kDefaultFreeSurfaceDepth3);
+  p.mode = sph::Mode::Water;
+  EXPECT_EQ(sph::free_surface_depth_of(p), 0.0);
+  p.free_surface_depth = 0.5;
+  EXPECT_EQ(sph::free_surface_depth_of(p), 0.5);
+  p.mode = sph::Mode::Bingham;
+  p.free_surface_depth = 0.0;
+  EXPECT_EQ(sph::free_surface_depth_of(p), 0.0);
+  auto messages = [&] {
+    std::string all;
+    for (const auto& m : sph::check_parameters(p)) all += m + "\n";
+    return all;
+  };
+  for (double ok : {-1.0, 0.0, 0.5, 2.0}) {
+    p.free_surface_depth = ok;
+    EXPECT_EQ(messages().find("FSDEPTH"), std::string::npos) << ok;
+  }
+  for (double bad : {-0.5, 2.5}) {
+    p.free_surface_depth = bad;
+    EXPECT_NE(messages().find("FSDEPTH"), std::string::npos) << bad;
+  }
+}
+
 }  // namespace

@@ -137,3 +137,34 @@ TEST(PressurePoisson, DryWallRowsNextToTheMaterialCarryTheHydrostaticExtension) 
     }
   }
 }
+
+TEST(PressurePoisson, AFreeSurfacePressureLiftsTheWholeSolutionByItself) {
+  // A jittered block with a source, its outer rows free. With the free-surface particles at
+  // p_s (FSDEPTH: the hydrostatic pressure of their depth below the surface) instead of 0, the
+  // Laplacian rows see only differences of p, so every unknown rises by p_s exactly, and the
+  // free-surface particles hold p_s.
+  Problem u = setup(14, 12, 2, 0.15);
+  std::vector<double> rho(u.s.size(), kRho * (1 + 1e-3));
+  const std::vector<double> no_divergence;
+  const double ps = kRho * 9.8 * 0.5 * kDx;
+  auto solve = [&](double surface) {
+    std::vector<double> p(u.s.size(), 0.0);
+    sph::physics::PressurePoisson ppe;
+    sph::physics::PoissonInput in{u.s, u.pairs, rho, u.free, no_divergence, 1.0, kRho, {0, -9.8}, kDt, 1.2 * kDx};
+    in.surface_pressure = surface;
+    EXPECT_TRUE(ppe.solve(in, 1e-13, 5000, p).converged);
+    return p;
+  };
+  const std::vector<double> p0 = solve(0.0), p1 = solve(ps);
+  double scale = 0.0;
+  for (double v : p0) scale = std::max(scale, std::abs(v));
+  ASSERT_GT(scale, 10.0 * ps);   // the source's pressure dwarfs the lift
+  for (int i = 0; i < u.s.size(); ++i) {
+    if (u.free[i]) {
+      EXPECT_EQ(p0[i], 0.0);
+      EXPECT_EQ(p1[i], ps);
+    } else {
+      EXPECT_NEAR(p1[i] - p0[i], ps, 1e-8 * scale) << i;
+    }
+  }
+}
