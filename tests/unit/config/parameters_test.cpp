@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <initializer_list>
 #include <sstream>
 #include <string>
 
@@ -15,6 +16,19 @@ std::string read_text(const std::string& path) {
   std::ostringstream os;
   os << in.rdbuf();
   return os.str();
+}
+
+// check_parameters names `key` for none of the values `ok` of a field and for each of `bad`.
+void expect_range(sph::Parameters p, double sph::Parameters::*field, const char* key,
+                  std::initializer_list<double> ok, std::initializer_list<double> bad) {
+  auto named = [&](double v) {
+    p.*field = v;
+    for (const auto& m : sph::check_parameters(p))
+      if (m.find(key) != std::string::npos) return true;
+    return false;
+  };
+  for (double v : ok) EXPECT_FALSE(named(v)) << key << " " << v;
+  for (double v : bad) EXPECT_TRUE(named(v)) << key << " " << v;
 }
 
 TEST(ParameterTable, EveryFieldHasItsRowInFormatsDoc) {
@@ -70,19 +84,7 @@ TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
   p.mode = sph::Mode::Water;
   p.free_surface_divr = 0.0;
   EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
-  auto messages = [&] {
-    std::string all;
-    for (const auto& m : sph::check_parameters(p)) all += m + "\n";
-    return all;
-  };
-  for (double ok : {-1.0, 0.0, 1.5}) {
-    p.free_surface_divr = ok;
-    EXPECT_EQ(messages().find("FSDIVR"), std::string::npos) << ok;
-  }
-  for (double bad : {-0.5, 2.0}) {
-    p.free_surface_divr = bad;
-    EXPECT_NE(messages().find("FSDIVR"), std::string::npos) << bad;
-  }
+  expect_range(p, &sph::Parameters::free_surface_divr, "FSDIVR", {-1.0, 0.0, 1.5}, {-0.5, 2.0});
 }
 
 // FSDEPTH not given (-1): half a spacing for 3D Bingham soil, 0 (the book's p = 0) otherwise;
@@ -101,19 +103,7 @@ TEST(ParameterTable, FreeSurfaceDepthDefaultsByMode) {
   p.mode = sph::Mode::Bingham;
   p.free_surface_depth = 0.0;
   EXPECT_EQ(sph::free_surface_depth_of(p), 0.0);
-  auto messages = [&] {
-    std::string all;
-    for (const auto& m : sph::check_parameters(p)) all += m + "\n";
-    return all;
-  };
-  for (double ok : {-1.0, 0.0, 0.5, 2.0}) {
-    p.free_surface_depth = ok;
-    EXPECT_EQ(messages().find("FSDEPTH"), std::string::npos) << ok;
-  }
-  for (double bad : {-0.5, 2.5}) {
-    p.free_surface_depth = bad;
-    EXPECT_NE(messages().find("FSDEPTH"), std::string::npos) << bad;
-  }
+  expect_range(p, &sph::Parameters::free_surface_depth, "FSDEPTH", {-1.0, 0.0, 0.5, 2.0}, {-0.5, 2.5});
 }
 
 }  // namespace
