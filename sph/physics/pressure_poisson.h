@@ -4,9 +4,10 @@
 //   L(p)_i = sum_j V_j 4 / (rho_i + rho_j) (p_i - p_j) r_ij.grad_i W_ij / (r_ij^2 + 0.01 h^2),
 // V_j = m_j / rho_j. Multiplying row i by V_i makes the matrix symmetric (entries
 // V_i V_j 4/(rho_i + rho_j) F_ij), and the Dirichlet condition p = 0 on free-surface particles
-// (eq. 2.115; or p = surface_pressure, below) makes it positive definite, so the book's incomplete-Cholesky conjugate gradient
-// (ICCG) applies as it is: IC(0) (physics/conjugate_gradient_ic0.h), in the particle order
-// (the lattice order of discretize keeps neighbours close).
+// (eq. 2.115; or p = surface_pressure, below) makes it positive definite, so the book's
+// incomplete-Cholesky conjugate gradient (ICCG) applies as it is: IC(0)
+// (physics/conjugate_gradient_ic0.h), in the particle order (the lattice order of discretize
+// keeps neighbours close).
 //
 // Unknowns:
 //  - material particles not on the free surface, with the source
