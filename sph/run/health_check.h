@@ -5,7 +5,8 @@
 // 0.5 % in the column collapse); the tensile instability pairs particles up, and the elastic
 // shear box without artificial stress reached 16 % by gamma = 0.2 while its stress went 74 %
 // wrong by gamma = 1 and the run ended normally. Fluids are left out: a splash brings water
-// particles that close legitimately (10-24 % in the dam break and Ritter runs).
+// particles that close legitimately (10-24 % in the dam break and Ritter runs); every mode,
+// fluids included, has the speed check of run/energy_speed.h.
 #include "sph/core/vec2.h"
 #include "sph/particles/particle_set.h"
 
