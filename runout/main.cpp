@@ -80,7 +80,7 @@ std::string hazard_script(const std::string& title) {
 
 int body(int argc, char** argv) {
   cli::Parser cli(
-      "runout", "[-C DIR] [--move FILE] [--terrain FILE] [--bin DX] [--no-plots]",
+      "runout", "[-C DIR] [--move FILE] [--terrain FILE] [--bin DX] [--depth volume|surface] [--no-plots]",
       "Reads MOVE.MGF (and TERRAIN.DAT, written by discretize for a terrain scene, and 2.dat\n"
       "for the spacing and density) and writes RUNOUT.DAT (front and rear against time),\n"
       "SECTION.DAT (flow depth, speed, impact pressure, arrival, deposit along the section),\n"
@@ -98,6 +98,7 @@ int body(int argc, char** argv) {
        {"--bin", "", "DX", "bin width along the section [m] (default: the spacing of 2.dat)"},
        {"--post", "", "FILE", "a surveyed post-failure ground: profile 'x z' (2D) or raster (3D)"},
        {"--section", "", "X0,Y0,X1,Y1", "3D: SECTION.DAT along this line through the maps (map coordinates)"},
+       {"--depth", "", "MEASURE", "flow depth of a cell: volume (the particles' volume over its area, the default) or surface (bed to the top particle)"},
        {"--toe-depth", "", "DEPTH", "the deposit's toe: the farthest deposit thicker than DEPTH [m] (default 1.5 spacings)"},
        {"--post-min", "", "DEPTH", "thinner counts as no deposit in the comparison [m] (default: half the bin)"},
        {"--no-plots", "", "", "tables and summary only"}},
@@ -117,23 +118,32 @@ int body(int argc, char** argv) {
     }
     if (section_line.size() != 4) cli.problem("--section takes X0,Y0,X1,Y1");
   }
+  const std::string depth_arg = cli.get("--depth", "volume");
+  if (depth_arg != "volume" && depth_arg != "surface")
+    cli.problem("--depth takes volume or surface, not '" + depth_arg + "'");
   cli.finish();
   const std::string work = cli.get("-C", ".");
   if (work != ".") fs::current_path(work);
-  double bin = 0.0, density = 1000.0;
+  double bin = 0.0, density = 1000.0, spacing = 0.0;
   std::string title = "runout";
   if (fs::exists("2.dat")) {
     const Parameters p = io::read_parameters("2.dat");
-    bin = p.spacing;
+    bin = spacing = p.spacing;
     density = p.density;
   }
   if (cli.has("--bin")) bin = std::stod(cli.get("--bin"));
   if (!(bin > 0)) throw UsageError("runout: no 2.dat here; give the bin width with --bin DX");
+  if (!(spacing > 0)) spacing = bin;   // without 2.dat, particles one bin apart
   const io::ColumnTable move(cli.get("--move", "MOVE.MGF"));
   const std::string tpath = cli.get("--terrain", "TERRAIN.DAT");
   std::unique_ptr<io::ColumnTable> terrain;
   if (cli.has("--terrain") || fs::exists(tpath)) terrain = std::make_unique<io::ColumnTable>(tpath);
-  analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density);
+  // Each particle holds its lattice cell, spacing^D.
+  analysis::DepthMeasure measure;
+  measure.kind = depth_arg == "surface" ? analysis::DepthMeasure::Kind::Surface
+                                        : analysis::DepthMeasure::Kind::Volume;
+  measure.particle_volume = std::pow(spacing, move.column("z") >= 0 ? 3 : 2);
+  analysis::Runout r = analysis::analyse_runout(move, terrain.get(), bin, density, measure);
   const std::string post = cli.get("--post", "");
   const double post_min = std::isnan(post_min_arg) ? 0.5 * bin : post_min_arg;
   if (!post.empty() && !(post_min >= 0)) throw UsageError("runout: --post-min must be a depth >= 0");
@@ -151,7 +161,7 @@ int body(int argc, char** argv) {
     throw UsageError("runout: --post in 3D needs the maps of a terrain run (BED.tif)");
   if (maps) {
     const geometry::Raster bed = io::read_raster("BED.tif");
-    hazard = std::make_unique<analysis::HazardMaps>(analysis::hazard_maps(move, bed, density));
+    hazard = std::make_unique<analysis::HazardMaps>(analysis::hazard_maps(move, bed, density, measure));
     const analysis::HazardMaps& h = *hazard;
     io::write_raster("MAX_DEPTH.tif", h.max_depth);
     io::write_raster("MAX_SPEED.tif", h.max_speed);
@@ -174,15 +184,22 @@ int body(int argc, char** argv) {
       section3d = true;
       std::cerr << "runout: SECTION.DAT along the line (" << v[0] << ", " << v[1] << ") - (" << v[2] << ", " << v[3] << ")\n";
     }
-    // The deposit of the summary, from the map.
+    // The deposit of the summary, from the map: its volume over every cell, its area over the
+    // cells holding a particle, its mean depth the one over the other.
     double sum = 0.0, top = 0.0;
     long cells = 0;
-    for (double d : h.deposit.z)
-      if (d > 0) { sum += d; top = std::max(top, d); ++cells; }
+    for (std::size_t c = 0; c < h.deposit.z.size(); ++c) {
+      const double d = h.deposit.z[c];
+      if (!(d > 0)) continue;
+      sum += d;
+      top = std::max(top, d);
+      if (h.deposit_cells.z[c] > 0) ++cells;
+    }
+    const double cell_area = std::abs(bed.cell_x * bed.cell_y);
     r.deposit_max_depth = top;
-    r.deposit_mean_depth = cells ? sum / cells : 0.0;
-    r.deposit_area = cells * std::abs(bed.cell_x * bed.cell_y);
-    r.deposit_volume = sum * std::abs(bed.cell_x * bed.cell_y);
+    r.deposit_area = cells * cell_area;
+    r.deposit_volume = sum * cell_area;
+    r.deposit_mean_depth = cells ? r.deposit_volume / r.deposit_area : 0.0;
     std::cerr << "runout: MAX_DEPTH.tif, MAX_SPEED.tif, MAX_PRESSURE.tif, ARRIVAL.tif, DEPOSIT.tif, "
                  "HAZARD.DAT\n";
   }

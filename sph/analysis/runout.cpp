@@ -22,44 +22,68 @@ double interpolate(const std::vector<double>& xs, const std::vector<double>& ys,
 }
 
 // The flow over the cells of a bed (the bins of a section in 2D, the cells of a map in 3D),
-// frame by frame: per cell the top of the highest particle, the largest speed and rho v^2 of
-// the frame, folded into the maxima over the frames, the first arrival and the last depth.
+// frame by frame: per cell the depth (the particles' volume over the cell's area, or the top
+// of its highest particle, by the measure), the largest speed and rho v^2 of the frame,
+// folded into the maxima over the frames, the first arrival and the last depth.
 struct FlowCells {
-  explicit FlowCells(const std::vector<double>& bed_z)
-      : bed(bed_z), top(bed.size()), vmax(bed.size()), pmax(bed.size()), depth0(bed.size(), 0.0),
-        max_depth(bed.size(), 0.0), max_speed(bed.size(), 0.0), max_pressure(bed.size(), 0.0),
-        arrival(bed.size(), std::numeric_limits<double>::quiet_NaN()), last_depth(bed.size(), 0.0) {}
+  FlowCells(const std::vector<double>& bed_z, const DepthMeasure& measure, double cell_area)
+      : by_volume(measure.kind == DepthMeasure::Kind::Volume), area(cell_area), bed(bed_z),
+        top(bed.size()), vmax(bed.size()), pmax(bed.size()), volume(bed.size()),
+        depth0(bed.size(), 0.0), max_depth(bed.size(), 0.0), max_speed(bed.size(), 0.0),
+        max_pressure(bed.size(), 0.0), arrival(bed.size(), std::numeric_limits<double>::quiet_NaN()),
+        last_depth(bed.size(), 0.0), last_reached(bed.size(), 0) {}
   void begin_frame() {
     std::fill(top.begin(), top.end(), -1e300);
     std::fill(vmax.begin(), vmax.end(), 0.0);
     std::fill(pmax.begin(), pmax.end(), 0.0);
+    std::fill(volume.begin(), volume.end(), 0.0);
   }
-  // A particle of speed v and density rho whose top (centre plus half a spacing) is at z_top.
+  // A particle in cell c of speed v and density rho whose top (centre plus half a spacing) is
+  // at z_top.
   void add(std::size_t c, double z_top, double v, double rho) {
     top[c] = std::max(top[c], z_top);
     vmax[c] = std::max(vmax[c], v);
     pmax[c] = std::max(pmax[c], rho * v * v);
   }
+  // A share of a particle's volume to cell c.
+  void add_volume(std::size_t c, double v) { volume[c] += v; }
+  bool usable(std::size_t c) const { return std::isfinite(bed[c]); }
   void end_frame(double time, bool first) {
     for (std::size_t c = 0; c < bed.size(); ++c) {
-      const double depth =
-          top[c] > -1e299 && std::isfinite(bed[c]) ? std::max(0.0, top[c] - bed[c]) : 0.0;
+      const bool reached = top[c] > -1e299 && usable(c);
+      const double depth = !usable(c) ? 0.0
+                           : by_volume ? volume[c] / area
+                           : reached   ? std::max(0.0, top[c] - bed[c])
+                                       : 0.0;
       if (first) depth0[c] = depth;
       if (depth > 0 && std::isnan(arrival[c])) arrival[c] = time;
       max_depth[c] = std::max(max_depth[c], depth);
       max_speed[c] = std::max(max_speed[c], vmax[c]);
       max_pressure[c] = std::max(max_pressure[c], pmax[c]);
       last_depth[c] = depth;
+      last_reached[c] = reached;
     }
   }
-  std::vector<double> bed, top, vmax, pmax;
+  bool by_volume;
+  double area;
+  std::vector<double> bed, top, vmax, pmax, volume;
   std::vector<double> depth0, max_depth, max_speed, max_pressure, arrival, last_depth;
+  std::vector<char> last_reached;   // a particle in the cell in the last frame
 };
+
+// The cloud-in-cell share of a particle at fractional cell coordinate f (cell k spans
+// [k, k + 1)) between the two cells whose centres bracket it: cell k0 takes w0, k0 + 1 takes
+// 1 - w0.
+void cic(double f, long& k0, double& w0) {
+  const double g = f - 0.5;
+  k0 = static_cast<long>(std::floor(g));
+  w0 = 1.0 - (g - static_cast<double>(k0));
+}
 
 }  // namespace
 
 Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrain, double bin,
-                      double density) {
+                      double density, const DepthMeasure& measure) {
   const bool three = move.column("z") >= 0;
   const int cx = move.require("x"), cz = move.require(three ? "z" : "y");
   const int cvx = move.require("vx"), cvz = move.require(three ? "vz" : "vy");
@@ -128,7 +152,7 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
 
   std::vector<double> bin_bed(nbins);
   for (long b = 0; b < nbins; ++b) bin_bed[b] = r.section[b].bed;
-  FlowCells cells(bin_bed);
+  FlowCells cells(bin_bed, measure, bin);
   double peak_mean = 0.0, peak_mean_time = 0.0;
   for (std::size_t f = 0; f < blocks.size(); ++f) {
     const io::TableBlock& blk = blocks[f];
@@ -149,9 +173,23 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
       sum_v += v;
       ++count;
       if (nbins) {
-        const long b = static_cast<long>(std::floor((row[cx] - x_lo) / bin));
+        const double f = (row[cx] - x_lo) / bin;
+        const long b = static_cast<long>(std::floor(f));
         if (b >= 0 && b < nbins)
           cells.add(b, row[cz] + 0.5 * bin, v, crho >= 0 ? row[crho] : density);
+        if (cells.by_volume) {
+          // The particle's area (per unit width) between the two bins around it; a share
+          // off the section goes to the bin that is on it.
+          long b0;
+          double w0;
+          cic(f, b0, w0);
+          const bool in0 = b0 >= 0 && b0 < nbins, in1 = b0 + 1 >= 0 && b0 + 1 < nbins;
+          const double sum = (in0 ? w0 : 0.0) + (in1 ? 1.0 - w0 : 0.0);
+          if (sum > 0) {
+            if (in0) cells.add_volume(b0, measure.particle_volume * w0 / sum);
+            if (in1) cells.add_volume(b0 + 1, measure.particle_volume * (1.0 - w0) / sum);
+          }
+        }
       }
     }
     if (count == 0) continue;  // every particle has left (outflow)
@@ -206,6 +244,7 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
     s.max_pressure = cells.max_pressure[b];
     s.arrival = std::isnan(cells.arrival[b]) ? -1.0 : cells.arrival[b];
     s.final_depth = cells.last_depth[b];
+    s.holds_deposit = cells.last_reached[b] != 0;
   }
   const RunoutFrame& first = r.frames.front();
   const RunoutFrame& last = r.frames.back();
@@ -224,14 +263,14 @@ Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrai
       r.duration = fr.time - first.time;
       break;
     }
+  // The deposit: its area over every bin, its length over the bins holding a particle.
   double sum_depth = 0.0;
   long deposit_bins = 0;
-  for (const SectionBin& s : r.section)
-    if (s.final_depth > 0) {
-      r.deposit_max_depth = std::max(r.deposit_max_depth, s.final_depth);
-      sum_depth += s.final_depth;
-      ++deposit_bins;
-    }
+  for (const SectionBin& s : r.section) {
+    r.deposit_max_depth = std::max(r.deposit_max_depth, s.final_depth);
+    sum_depth += s.final_depth;
+    if (s.holds_deposit) ++deposit_bins;
+  }
   r.deposit_mean_depth = deposit_bins ? sum_depth / deposit_bins : 0.0;
   return r;
 }
@@ -283,13 +322,16 @@ void write_section_table(const std::string& path, const Runout& r, const std::st
   f.commit();
 }
 
-HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density) {
+HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density,
+                       const DepthMeasure& measure) {
   const int cx = move.require("x"), cy = move.require("y"), cz = move.require("z");
   const int cvx = move.require("vx"), cvy = move.require("vy"), cvz = move.require("vz");
   const int cmat = move.require("pmat"), crho = move.column("rho");
   const double dx = bed.cell_x;
   const int cols = bed.cols, rows = bed.rows;
-  FlowCells cells(bed.z);
+  FlowCells cells(bed.z, measure, std::abs(bed.cell_x * bed.cell_y));
+  // Raster row of local row j (from the south edge); raster row 0 is the north edge.
+  auto cell = [&](long i, long j) { return static_cast<std::size_t>(rows - 1 - j) * cols + i; };
   bool first = true;
   for (const io::TableBlock& blk : move.blocks()) {
     cells.begin_frame();
@@ -299,10 +341,28 @@ HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed,
       // row 0 is the north edge.
       const long i = static_cast<long>(std::floor(row[cx] / dx));
       const long j = static_cast<long>(std::floor(row[cy] / dx));
-      if (i < 0 || j < 0 || i >= cols || j >= rows) continue;
-      const double v = std::sqrt(row[cvx] * row[cvx] + row[cvy] * row[cvy] + row[cvz] * row[cvz]);
-      cells.add(static_cast<std::size_t>(rows - 1 - j) * cols + i, row[cz] + 0.5 * dx, v,
-                crho >= 0 ? row[crho] : density);
+      if (i >= 0 && j >= 0 && i < cols && j < rows) {
+        const double v = std::sqrt(row[cvx] * row[cvx] + row[cvy] * row[cvy] + row[cvz] * row[cvz]);
+        cells.add(cell(i, j), row[cz] + 0.5 * dx, v, crho >= 0 ? row[crho] : density);
+      }
+      if (!cells.by_volume) continue;
+      // The particle's volume over the four cells around it (bilinear weights), shared among
+      // those that are on the grid and hold a bed, so that none is lost at the edges.
+      long i0, j0;
+      double wx, wy;
+      cic(row[cx] / dx, i0, wx);
+      cic(row[cy] / dx, j0, wy);
+      double w[4] = {wx * wy, (1 - wx) * wy, wx * (1 - wy), (1 - wx) * (1 - wy)};
+      const long ci[4] = {i0, i0 + 1, i0, i0 + 1}, cj[4] = {j0, j0, j0 + 1, j0 + 1};
+      double sum = 0.0;
+      for (int k = 0; k < 4; ++k) {
+        if (ci[k] < 0 || cj[k] < 0 || ci[k] >= cols || cj[k] >= rows || !cells.usable(cell(ci[k], cj[k])))
+          w[k] = 0.0;
+        sum += w[k];
+      }
+      if (sum > 0)
+        for (int k = 0; k < 4; ++k)
+          if (w[k] > 0) cells.add_volume(cell(ci[k], cj[k]), measure.particle_volume * w[k] / sum);
     }
     cells.end_frame(blk.time, first);
     first = false;
@@ -319,6 +379,7 @@ HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed,
   h.max_pressure = map(cells.max_pressure);
   h.arrival = map(cells.arrival);
   h.deposit = map(cells.last_depth);
+  h.deposit_cells = map(std::vector<double>(cells.last_reached.begin(), cells.last_reached.end()));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (geometry::Raster* r : {&h.max_depth, &h.max_speed, &h.max_pressure, &h.deposit})
     for (std::size_t c = 0; c < r->z.size(); ++c)

@@ -34,6 +34,7 @@ struct SectionBin {
   double max_depth = 0.0, max_speed = 0.0, max_pressure = 0.0;  // [m], [m/s], rho v^2 [Pa]
   double arrival = -1.0;            // first frame time with material, -1: never reached
   double final_depth = 0.0;         // in the last frame [m]
+  bool holds_deposit = false;       // a particle in the bin in the last frame
   double post_surface = std::numeric_limits<double>::quiet_NaN();  // surveyed (runout --post)
 };
 
@@ -53,7 +54,7 @@ struct Runout {
   double peak_rear_speed = 0.0, peak_rear_time = 0.0;
   double peak_speed = 0.0, peak_speed_time = 0.0;  // of any particle
   double duration = 0.0;            // first time after the peak with mean speed < 2 % of its peak
-  double deposit_max_depth = 0.0, deposit_mean_depth = 0.0;  // over bins holding deposit
+  double deposit_max_depth = 0.0, deposit_mean_depth = 0.0;  // over bins holding a particle
   double deposit_area = -1.0, deposit_volume = -1.0;  // 3D maps: [m2], [m3]; -1: not measured
   // The toe of the deposit (deposit_toe): the farthest bin or map cell along the direction of
   // motion holding more than toe_depth of deposit, and its horizontal travel from the first
@@ -65,6 +66,20 @@ struct Runout {
   PostFailureFit post;
 };
 
+// How a cell's flow depth is measured (runout --depth).
+//  - Volume (the default): the particles' volume over the cell, each particle's volume (its
+//    lattice cell, spacing^D) shared between the cells around it by the cloud-in-cell weights
+//    (linear in 2D, bilinear in 3D). Summed over the map it is the volume of the material on
+//    it, and it reads the vertical thickness of a layer on any slope.
+//  - Surface: from the bed to the top of the highest particle in the cell (its centre plus
+//    half a spacing). On a slope steeper than about 20 deg a cell can hold only the upper
+//    particles of a thin layer, and the surface reads up to twice the layer's thickness.
+struct DepthMeasure {
+  enum class Kind { Volume, Surface };
+  Kind kind = Kind::Volume;
+  double particle_volume = 0.0;   // spacing^D [m^D] (Volume)
+};
+
 // 2D: the surveyed profile (station, elevation) into section[].post_surface and the fit of the
 // final deposit against it (thickness above the bin's bed; bins outside the profile are left
 // out).
@@ -72,27 +87,31 @@ void fit_section_to_profile(Runout& r, const std::vector<Vec2>& profile, double 
 
 // `move`: MOVE.MGF (2D: x y vx vy; 3D: the x-z section of x y z vx vy vz); `terrain`:
 // TERRAIN.DAT or nullptr; `bin` the station bin width (the particle spacing) [m]; `density` the
-// material density for rho v^2 when MOVE.MGF has no rho column.
+// material density for rho v^2 when MOVE.MGF has no rho column; `depth` the flow depth's
+// measure along the section.
 Runout analyse_runout(const io::ColumnTable& move, const io::ColumnTable* terrain, double bin,
-                      double density);
+                      double density, const DepthMeasure& depth);
 
 // Hazard maps of a 3D run on the grid of BED.tif (written by discretize for a 3D terrain):
-// per cell the largest flow depth (vertical, bed to the highest particle plus half a spacing),
-// speed and rho v^2 over the frames, the first arrival time (NaN: never reached) and the depth
-// in the last frame (the deposit).
+// per cell the largest flow depth (by `depth`, above), speed and rho v^2 over the frames, the
+// first arrival time (the first frame with a depth; NaN: never reached) and the depth in the
+// last frame (the deposit); deposit_cells is 1 where a particle lies in the last
+// frame, 0 elsewhere (the deposit's footprint: the volume measure also spreads a particle's
+// volume into the cells next to it).
 struct HazardMaps {
-  geometry::Raster bed, max_depth, max_speed, max_pressure, arrival, deposit;
+  geometry::Raster bed, max_depth, max_speed, max_pressure, arrival, deposit, deposit_cells;
 };
-HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density);
+HazardMaps hazard_maps(const io::ColumnTable& move, const geometry::Raster& bed, double density,
+                       const DepthMeasure& depth);
 // 3D: a surveyed post-failure ground raster, sampled (bilinear) at the centres of the maps'
 // cells; returns the map of deposit minus surveyed thickness (NaN where the survey holds no
 // data) and puts the fit into r.
 geometry::Raster fit_maps_to_raster(Runout& r, const HazardMaps& h, const geometry::Raster& post,
                                     double min_depth);
 // The toe of the deposit into r (2D: over r.section; 3D: over the deposit map of h): the runout
-// of the deposit rather than of the farthest particle. A particle alone reads as one spacing
-// deep (a column's depth runs to its top particle plus half a spacing), so a depth of 1.5
-// spacings leaves out the particles that spray ahead of the mass (Wangjiayan's level floor).
+// of the deposit rather than of the farthest particle. A sheet one particle thick reads at
+// most one spacing deep by either measure, so a depth of 1.5 spacings leaves out the particles
+// that spray ahead of the mass (Wangjiayan's level floor).
 void deposit_toe(Runout& r, const HazardMaps* h, double depth);
 
 // 3D: the section line from `from` to `to` (map coordinates) through the maps, sampled every

@@ -7,11 +7,11 @@
 #    10 % (measured +7.9 % at this 2 cm, five particles through the block; +0.9 % at 1 cm), its
 #    reach lies within 10 % of the 2D run of the same section at the same spacing (measured
 #    +6.5 %) and below the lossless energy line H / tan 12; the run ends at rest;
-#  - the hazard maps: the deposit map holds the block's volume within 10 % (measured +8.3 %,
-#    the half spacing above the top particle of each column), the largest flow depth lies
-#    between the block's thickness (0.1 m) and the height of the block tilted at the toe
-#    (0.166 m) plus half a spacing (measured 0.150 m), and every cell the deposit covers has an
-#    arrival time;
+#  - the hazard maps: the deposit map holds the block's volume within 1 % (the particles'
+#    volume shared over the cells; measured 0.00 %; with `--depth surface`, the bed to the top
+#    particle of each column plus half a spacing, +8.5 %), the largest flow depth lies between
+#    the block's thickness (0.1 m) and the height of the block tilted at the toe (0.166 m) plus
+#    half a spacing, and every cell the deposit covers has an arrival time;
 #  - runout --post with the pre-failure ground as the survey, and --section through the maps;
 #  - the same terrain given by its profile points in a 3D scene (extruded over 'width'): the
 #    particles of the GeoTIFF scene to the last digit, with no data file; a polygon release
@@ -82,7 +82,7 @@ awk -v L2="$L2" -v th=25 -v de=12 '
 awk '/^#/ || NF < 9 { next }
   { if ($5 > dmax) dmax = $5; if ($9 > 0) { vol += $9 * 0.02 * 0.02; if ($8 != $8 || $8 == "nan") noarr++ } }
   END { printf "hazard maps: largest flow depth %.3g m, deposit volume %.4g m3 (block 0.004), cells without arrival %d\n", dmax, vol, noarr
-        exit !(dmax > 0.09 && dmax < 0.18 && vol > 0.0036 && vol < 0.0044 && noarr == 0) }' "$W/r3/HAZARD.DAT" \
+        exit !(dmax > 0.09 && dmax < 0.18 && vol > 0.00396 && vol < 0.00404 && noarr == 0) }' "$W/r3/HAZARD.DAT" \
   || fail "hazard maps"
 
 # A track by map point: the material particle nearest in plan, the highest of its column.
