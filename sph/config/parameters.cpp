@@ -84,6 +84,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Real, kHydro, false, REAL(free_surface_beta)},
       {"FSDIVR", "free_surface_divr", "-", "also free where the position divergence div r is below this (Lee et al. 2008), 0 = density alone",
        FieldKind::Real, kHydro, false, REAL(free_surface_divr)},
+      {"FSALONE", "free_surface_alone", "-", "also free, whatever its density, where the material neighbours alone give div r below this (a particle alone against a wall), 0 = off; -1 = by the mode",
+       FieldKind::Real, kHydro, false, REAL(free_surface_alone)},
       {"FSDEPTH", "free_surface_depth", "dx", "the free-surface particles take the pressure rho0 |g| FSDEPTH dx of this depth below the surface, 0 = p = 0 (the book); -1 = by the mode",
        FieldKind::Real, kHydro, false, REAL(free_surface_depth)},
       {"XSPH", "xsph", "-", "XSPH factor chi (eq. 2.116), 0 = off", FieldKind::Real, kHydro,
@@ -202,6 +204,13 @@ double free_surface_divr_of(const Parameters& p) {
   return projection && p.dimension == 2 ? kDefaultFreeSurfaceDivr2 : 0.0;
 }
 
+double free_surface_alone_of(const Parameters& p) {
+  if (p.free_surface_alone >= 0) return p.free_surface_alone;
+  return p.mode == Mode::Water && p.scheme == "projection" && p.dimension == 2
+             ? kDefaultFreeSurfaceAlone2
+             : 0.0;
+}
+
 double free_surface_depth_of(const Parameters& p) {
   if (p.free_surface_depth >= 0) return p.free_surface_depth;
   return p.mode == Mode::Bingham && p.dimension == 3 ? kDefaultFreeSurfaceDepth3 : 0.0;
@@ -284,6 +293,8 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.free_surface_beta > 0 && p.free_surface_beta < 1, "BETA", "must lie in (0, 1)");
     need(p.free_surface_divr == -1 || (p.free_surface_divr >= 0 && p.free_surface_divr < p.dimension),
          "FSDIVR", "must lie in [0, NDIM) (div r is NDIM inside the fluid), or be -1 (by the mode)");
+    need(p.free_surface_alone == -1 || (p.free_surface_alone >= 0 && p.free_surface_alone < p.dimension),
+         "FSALONE", "must lie in [0, NDIM) (div r is NDIM inside the fluid), or be -1 (by the mode)");
     need(p.free_surface_depth == -1 || (p.free_surface_depth >= 0 && p.free_surface_depth <= 2),
          "FSDEPTH", "must lie in [0, 2] spacings, or be -1 (by the mode)");
     need(p.xsph >= 0 && p.xsph <= 1, "XSPH", "must lie in [0, 1]");

@@ -82,6 +82,10 @@ struct Parameters {
   // surface); 0: the book's density criterion alone (physics/free_surface.h); -1: by the mode,
   // free_surface_divr_of() below
   double free_surface_divr = -1.0;
+  // Also free, whatever its density, where the material neighbours alone give div r < this (a
+  // particle alone against a wall, whose density the wall makes); 0: off; -1: by the mode,
+  // free_surface_alone_of() below
+  double free_surface_alone = -1.0;
   // The pressure of the free-surface particles, as the depth below the free surface it is
   // taken at, in spacings: p = rho0 |g| depth dx (0: p = 0, the book); -1: by the mode,
   // free_surface_depth_of() below
@@ -208,6 +212,14 @@ std::vector<std::string> check_parameters(const Parameters& p);
 // 0 otherwise, so that a scene, a 2.dat and the book's files without the row run alike.
 constexpr double kDefaultFreeSurfaceDivr2 = 1.5;
 double free_surface_divr_of(const Parameters& p);
+
+// The limit of the material's own position divergence below which a particle is free whatever
+// its density (FSALONE): the given one, or for -1 (not given) 0.5 in 2D for water with the
+// projection scheme (a quarter of a full support; docs/physics.md, step 4, "A particle alone at
+// a wall") and 0 (off) otherwise: a Bingham particle flagged free loses its strength, and the
+// toe of a heap at rest crept ten times faster with it.
+constexpr double kDefaultFreeSurfaceAlone2 = 0.5;
+double free_surface_alone_of(const Parameters& p);
 
 // The depth of the free-surface particles below the free surface (FSDEPTH) a run takes their
 // pressure at: the given one, or for -1 (not given) half a spacing for 3D Bingham soil, whose

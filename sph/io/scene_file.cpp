@@ -573,6 +573,9 @@ Scene parse(const RecordFile& file) {
   // pressure that throws it out (docs/validation-bingham.md). 3D keeps the book's criterion
   // unless the scene asks. Resolved here, so that 2.dat states the value the run takes.
   p.free_surface_divr = free_surface_divr_of(p);
+  // 2D water also frees a particle alone at a wall, whose density the wall makes
+  // (physics/free_surface.h; docs/physics.md, step 4).
+  p.free_surface_alone = free_surface_alone_of(p);
   p.free_surface_depth = free_surface_depth_of(p);
   if (have_slope) {
     const double gmag = have_gravity ? std::hypot(p.gx, p.gy) : 9.8;

@@ -29,4 +29,15 @@ int flag_free_surface_divergence(const ParticleSetOf<D>& s,
                                  const std::vector<double>& rho, double rho0, double limit,
                                  std::vector<char>& flag);
 
+// A particle alone, or nearly so, at a wall: its summation density counts the wall particles,
+// so it may read rho_i >= rho0 and keep its pressure row, and the pressure solve then drives it
+// off the wall faster than it came (a lone front reaching the far wall of data/ritter left it
+// at 2.6 times the speed its fall allows). A material particle whose material neighbours alone
+// give a position divergence sum_{j material} V_j (x_j - x_i).grad_i W_ij below `limit` (D
+// with a full support of material, about D/2 on a flat surface, 0 alone) is flagged, whatever
+// its density (added to `flag`). Returns the number flagged in all.
+template <int D>
+int flag_free_surface_alone(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
+                            double rho0, double limit, std::vector<char>& flag);
+
 }  // namespace sph::physics

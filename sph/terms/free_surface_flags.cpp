@@ -28,9 +28,23 @@ void FreeSurfaceByDivergenceOf<D>::apply(ProjectionStage stage, ProjectionStepOf
                                           st.s.free_surface);
 }
 
+template <int D>
+std::string FreeSurfaceAloneOf<D>::describe() const {
+  return "free surface also where the material alone gives div r < " + term_number(limit_) +
+         " (a particle alone at a wall)";
+}
+
+template <int D>
+void FreeSurfaceAloneOf<D>::apply(ProjectionStage stage, ProjectionStepOf<D>& st) {
+  if (stage == ProjectionStage::FreeSurface)
+    physics::flag_free_surface_alone(st.s, st.pairs, rho0_, limit_, st.s.free_surface);
+}
+
 template class FreeSurfaceByDensityOf<2>;
 template class FreeSurfaceByDensityOf<3>;
 template class FreeSurfaceByDivergenceOf<2>;
 template class FreeSurfaceByDivergenceOf<3>;
+template class FreeSurfaceAloneOf<2>;
+template class FreeSurfaceAloneOf<3>;
 
 }  // namespace sph::terms

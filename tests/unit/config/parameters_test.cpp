@@ -87,6 +87,26 @@ TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
   expect_range(p, &sph::Parameters::free_surface_divr, "FSDIVR", {-1.0, 0.0, 1.5}, {-0.5, 2.0});
 }
 
+// FSALONE not given (-1): 0.5 for 2D water with the projection scheme, 0 (off) for Bingham
+// soil, the weakly compressible scheme and 3D; a given value stands; [0, NDIM) or -1.
+TEST(ParameterTable, FreeSurfaceAloneDefaultsByMode) {
+  sph::Parameters p;
+  p.mode = sph::Mode::Water;
+  EXPECT_EQ(p.free_surface_alone, -1.0);
+  EXPECT_EQ(sph::free_surface_alone_of(p), sph::kDefaultFreeSurfaceAlone2);
+  p.scheme = "weakly-compressible";
+  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
+  p.scheme = "projection";
+  p.dimension = 3;
+  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
+  p.dimension = 2;
+  p.mode = sph::Mode::Bingham;
+  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
+  p.free_surface_alone = 0.5;
+  EXPECT_EQ(sph::free_surface_alone_of(p), 0.5);
+  expect_range(p, &sph::Parameters::free_surface_alone, "FSALONE", {-1.0, 0.0, 0.5, 1.9}, {-0.5, 2.0});
+}
+
 // FSDEPTH not given (-1): half a spacing for 3D Bingham soil, 0 (the book's p = 0) otherwise;
 // a given value stands; values outside [0, 2] other than -1 are refused by name.
 TEST(ParameterTable, FreeSurfaceDepthDefaultsByMode) {

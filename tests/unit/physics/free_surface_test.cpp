@@ -81,3 +81,49 @@ TEST(FreeSurface, PositionDivergenceLeavesACompressedSurfaceParticleItsPressure)
     EXPECT_TRUE(flag[top - 1]) << "its neighbour on the surface, rho 0.99 rho0";
   }
 }
+
+// A particle alone against a wall (FSALONE): its summation counts the wall, so it reads
+// rho >= rho0 and the divergence criterion leaves it its pressure row; its material neighbours
+// alone give div r = 0, and the criterion flags it. A particle with half a support of material
+// (the free surface of the block beside it, about 1) and the interior (2) are left alone.
+TEST(FreeSurface, AParticleAloneAtAWallIsFreeWhateverItsDensity) {
+  const double dx = 0.005, rho0 = 1000.0;
+  sph::kernels::Kernel2 kernel;
+  ASSERT_TRUE(sph::kernels::make_kernel("bspline", 1.2 * dx, kernel));
+  // A wall block of 30 x 4 particles (y < 0), a water block of 10 x 6 on it at its left end,
+  // and one water particle alone on the wall, far to the right.
+  sph::ParticleSet s;
+  std::vector<sph::Vec2> x;
+  std::vector<int> mat;
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 30; ++i) { x.push_back({(i + 0.5) * dx, -(j + 0.5) * dx}); mat.push_back(0); }
+  const int block = static_cast<int>(x.size());
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 10; ++i) { x.push_back({(i + 0.5) * dx, (j + 0.5) * dx}); mat.push_back(1); }
+  const int alone = static_cast<int>(x.size());
+  x.push_back({25.5 * dx, 0.5 * dx});
+  mat.push_back(1);
+  const int n = static_cast<int>(x.size());
+  s.resize_geometry(n);
+  for (int k = 0; k < n; ++k) {
+    s.x[k] = x[k];
+    s.pmat[k] = mat[k];
+  }
+  s.m.assign(n, rho0 * dx * dx);
+  sph::neighbors::NeighborRows rows;
+  sph::neighbors::cell_search(s.x, sph::kernels::support_of(kernel), rows);
+  sph::neighbors::PairList pairs;
+  sph::neighbors::build_pairs(s.x, rows, kernel, pairs);
+  const std::vector<double> rho(n, 1.04 * rho0);   // pressed: the divergence criterion flags none
+  std::vector<char> flag(n, 0);
+  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, flag), 0);
+  EXPECT_EQ(sph::physics::flag_free_surface_alone(s, pairs, rho0, 0.5, flag), 1);
+  EXPECT_TRUE(flag[alone]);
+  const int top_middle = block + 5 * 10 + 5, inside = block + 2 * 10 + 5;
+  EXPECT_FALSE(flag[top_middle]);
+  EXPECT_FALSE(flag[inside]);
+  for (int k = 0; k < block; ++k) EXPECT_FALSE(flag[k]) << "wall particle " << k;
+  // Off (a limit of 0): nothing.
+  std::vector<char> none(n, 0);
+  EXPECT_EQ(sph::physics::flag_free_surface_alone(s, pairs, rho0, 0.0, none), 0);
+}
