@@ -60,50 +60,40 @@ TEST(ParameterTable, AmgReuseBelowOneIsRefused) {
   EXPECT_NE(all.find("AMGREUSE"), std::string::npos) << all;
 }
 
-// FSDIVR not given (-1): the position-divergence criterion in 2D water with the projection
-// scheme only; a given value stands in every mode; values outside [0, NDIM) other than -1 are
-// refused by name.
-TEST(ParameterTable, FreeSurfaceDivergenceDefaultsByMode) {
+// FSDIVR and FSALONE not given (-1), by mode: the position-divergence criterion in 2D for
+// water with the projection scheme and for Bingham soil, the criterion of a particle alone at
+// a wall for that water only (a Bingham particle flagged free loses its strength); off with
+// the weakly compressible scheme and in 3D. A given value stands in every mode; values outside
+// [0, NDIM) other than -1 are refused by name.
+TEST(ParameterTable, FreeSurfaceCriteriaDefaultByMode) {
+  struct Case {
+    sph::Mode mode;
+    const char* scheme;
+    int dimension;
+    double divr, alone;
+  };
+  const Case cases[] = {{sph::Mode::Water, "projection", 2, sph::kDefaultFreeSurfaceDivr2, sph::kDefaultFreeSurfaceAlone2},
+                        {sph::Mode::Water, "weakly-compressible", 2, 0.0, 0.0},
+                        {sph::Mode::Water, "projection", 3, 0.0, 0.0},
+                        {sph::Mode::Bingham, "projection", 2, sph::kDefaultFreeSurfaceDivr2, 0.0},
+                        {sph::Mode::Bingham, "projection", 3, 0.0, 0.0}};
+  for (const Case& c : cases) {
+    sph::Parameters p;
+    EXPECT_EQ(p.free_surface_divr, -1.0);
+    EXPECT_EQ(p.free_surface_alone, -1.0);
+    p.mode = c.mode;
+    p.scheme = c.scheme;
+    p.dimension = c.dimension;
+    EXPECT_EQ(sph::free_surface_divr_of(p), c.divr) << c.scheme << " " << c.dimension;
+    EXPECT_EQ(sph::free_surface_alone_of(p), c.alone) << c.scheme << " " << c.dimension;
+    p.free_surface_divr = 1.2;
+    p.free_surface_alone = 0.3;
+    EXPECT_EQ(sph::free_surface_divr_of(p), 1.2);
+    EXPECT_EQ(sph::free_surface_alone_of(p), 0.3);
+  }
   sph::Parameters p;
   p.mode = sph::Mode::Water;
-  EXPECT_EQ(p.free_surface_divr, -1.0);
-  EXPECT_EQ(sph::free_surface_divr_of(p), sph::kDefaultFreeSurfaceDivr2);
-  p.scheme = "weakly-compressible";
-  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
-  p.scheme = "projection";
-  p.dimension = 3;
-  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
-  p.dimension = 2;
-  p.mode = sph::Mode::Bingham;
-  EXPECT_EQ(sph::free_surface_divr_of(p), sph::kDefaultFreeSurfaceDivr2);
-  p.dimension = 3;
-  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
-  p.dimension = 2;
-  p.free_surface_divr = 1.2;
-  EXPECT_EQ(sph::free_surface_divr_of(p), 1.2);
-  p.mode = sph::Mode::Water;
-  p.free_surface_divr = 0.0;
-  EXPECT_EQ(sph::free_surface_divr_of(p), 0.0);
   expect_range(p, &sph::Parameters::free_surface_divr, "FSDIVR", {-1.0, 0.0, 1.5}, {-0.5, 2.0});
-}
-
-// FSALONE not given (-1): 0.5 for 2D water with the projection scheme, 0 (off) for Bingham
-// soil, the weakly compressible scheme and 3D; a given value stands; [0, NDIM) or -1.
-TEST(ParameterTable, FreeSurfaceAloneDefaultsByMode) {
-  sph::Parameters p;
-  p.mode = sph::Mode::Water;
-  EXPECT_EQ(p.free_surface_alone, -1.0);
-  EXPECT_EQ(sph::free_surface_alone_of(p), sph::kDefaultFreeSurfaceAlone2);
-  p.scheme = "weakly-compressible";
-  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
-  p.scheme = "projection";
-  p.dimension = 3;
-  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
-  p.dimension = 2;
-  p.mode = sph::Mode::Bingham;
-  EXPECT_EQ(sph::free_surface_alone_of(p), 0.0);
-  p.free_surface_alone = 0.5;
-  EXPECT_EQ(sph::free_surface_alone_of(p), 0.5);
   expect_range(p, &sph::Parameters::free_surface_alone, "FSALONE", {-1.0, 0.0, 0.5, 1.9}, {-0.5, 2.0});
 }
 
