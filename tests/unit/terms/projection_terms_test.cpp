@@ -66,22 +66,24 @@ sph::kernels::Kernel2 kernel_of(const sph::Parameters& p) {
 }  // namespace
 
 TEST(ProjectionTerms, TheListFollowsTheScene) {
-  // 2D water flags its free surface by density and by the position divergence unless the
-  // scene sets free_surface_divr 0 (the book's density criterion alone).
-  Built bare = tank("free_surface_divr 0");
+  // 2D water flags its free surface by density, by the position divergence and where a
+  // particle is alone at a wall, unless the scene sets free_surface_divr 0 and
+  // free_surface_alone 0 (the book's density criterion alone).
+  Built bare = tank("free_surface_divr 0\nfree_surface_alone 0");
   const auto k = kernel_of(bare.p);
   EXPECT_EQ(names(list(bare, k)), (std::vector<std::string>{"viscosity: N", "free surface",
                                                             "pressure Poi", "wall guard: "}));
   Built plain = tank("");
   EXPECT_EQ(plain.p.free_surface_divr, sph::kDefaultFreeSurfaceDivr2);
+  EXPECT_EQ(plain.p.free_surface_alone, sph::kDefaultFreeSurfaceAlone2);
   EXPECT_EQ(names(list(plain, k)),
             (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
-                                      "pressure Poi", "wall guard: "}));
+                                      "free surface", "pressure Poi", "wall guard: "}));
   Built all = tank("xsph 0.5\nshifting 0.5\nfree_surface_divr 1.5");
   const auto t = list(all, k);
   EXPECT_EQ(names(t), (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
-                                                "pressure Poi", "XSPH chi = 0", "particle shi",
-                                                "wall guard: "}));
+                                                "free surface", "pressure Poi", "XSPH chi = 0",
+                                                "particle shi", "wall guard: "}));
   for (const auto& term : t) {
     EXPECT_FALSE(term->reads().empty());
     EXPECT_NE(sph::terms::term_line(*term).find(" -> "), std::string::npos);
@@ -108,9 +110,9 @@ TEST(ProjectionTerms, EachTermActsInItsOwnStagesOnly) {
   // The stages each term acts in (the viscosity's Correction only when implicit: not here).
   const std::vector<std::vector<ProjectionStage>> own = {
       {ProjectionStage::Predictor},   {ProjectionStage::FreeSurface},
-      {ProjectionStage::FreeSurface}, {ProjectionStage::Pressure},
-      {ProjectionStage::Motion},      {ProjectionStage::Placement},
-      {ProjectionStage::Placement}};
+      {ProjectionStage::FreeSurface}, {ProjectionStage::FreeSurface},
+      {ProjectionStage::Pressure},    {ProjectionStage::Motion},
+      {ProjectionStage::Placement},   {ProjectionStage::Placement}};
   ASSERT_EQ(terms.size(), own.size());
   const ProjectionStage all[] = {ProjectionStage::Predictor, ProjectionStage::FreeSurface,
                                  ProjectionStage::Pressure,  ProjectionStage::Correction,
