@@ -16,28 +16,24 @@ int flag_free_surface(const std::vector<double>& rho, double rho0, double beta,
 // position, div r_i = sum_j V_j (x_j - x_i).grad_i W_ij with V_j = m_j / rho0, is D inside the
 // fluid and falls to about half of it on the surface, however the surface rows are packed; a
 // material particle with div r_i < `limit` and rho_i < rho0 is flagged as well (added to
-// `flag`). The density criterion alone lets the surface of a tank at rest settle into rows
-// packed up to the threshold, where the flags flicker from step to step and with them the
-// Dirichlet rows of the pressure solve (the whole column's pressure jumps). The density bound:
-// a surface particle pressed against its neighbours (rho_i >= rho0) keeps its pressure row, or
-// nothing pushes it apart from them; without it, clusters of p = 0 particles formed on the
-// tank's surface (summation density up to 1.6 rho0) and moved at 0.18 sqrt(g H). Returns the
-// number flagged in all.
+// `flag`; limit 0: off). The density criterion alone lets the surface of a tank at rest settle
+// into rows packed up to the threshold, where the flags flicker from step to step and with
+// them the Dirichlet rows of the pressure solve (the whole column's pressure jumps). The
+// density bound: a surface particle pressed against its neighbours (rho_i >= rho0) keeps its
+// pressure row, or nothing pushes it apart from them; without it, clusters of p = 0 particles
+// formed on the tank's surface (summation density up to 1.6 rho0) and moved at 0.18 sqrt(g H).
+//
+// A particle alone, or nearly so, at a wall: its summation density counts the wall particles,
+// so it may read rho_i >= rho0 and keep its pressure row, and the pressure solve then drives it
+// off the wall faster than it came (a lone front reaching the far wall of data/ritter left it
+// at 2.6 times the speed its fall allows). So a material particle whose material neighbours
+// alone give a divergence below `alone` (D with a full support of material, about D/2 on a flat
+// surface, 0 alone; 0: off) is flagged whatever its density. Both sums are taken in one pass
+// over the pairs. Returns the number flagged in all.
 template <int D>
 int flag_free_surface_divergence(const ParticleSetOf<D>& s,
                                  const neighbors::PairListOf<Vec<D>>& pairs,
                                  const std::vector<double>& rho, double rho0, double limit,
-                                 std::vector<char>& flag);
-
-// A particle alone, or nearly so, at a wall: its summation density counts the wall particles,
-// so it may read rho_i >= rho0 and keep its pressure row, and the pressure solve then drives it
-// off the wall faster than it came (a lone front reaching the far wall of data/ritter left it
-// at 2.6 times the speed its fall allows). A material particle whose material neighbours alone
-// give a position divergence sum_{j material} V_j (x_j - x_i).grad_i W_ij below `limit` (D
-// with a full support of material, about D/2 on a flat surface, 0 alone) is flagged, whatever
-// its density (added to `flag`). Returns the number flagged in all.
-template <int D>
-int flag_free_surface_alone(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,
-                            double rho0, double limit, std::vector<char>& flag);
+                                 double alone, std::vector<char>& flag);
 
 }  // namespace sph::physics

@@ -25,35 +25,21 @@ class FreeSurfaceByDensityOf : public ProjectionTermOf<D> {
 template <int D>
 class FreeSurfaceByDivergenceOf : public ProjectionTermOf<D> {
  public:
-  FreeSurfaceByDivergenceOf(double rho0, double limit) : rho0_(rho0), limit_(limit) {}
+  // limit: FSDIVR (0: off); alone: FSALONE (0: off).
+  FreeSurfaceByDivergenceOf(double rho0, double limit, double alone)
+      : rho0_(rho0), limit_(limit), alone_(alone) {}
   std::string describe() const override;
   std::string reads() const override { return "x m rho"; }
   std::string writes() const override { return "free"; }
   void apply(ProjectionStage stage, ProjectionStepOf<D>& st) override;
 
  private:
-  double rho0_, limit_;
-};
-
-// A particle alone at a wall, free whatever its density (physics/free_surface.h, FSALONE).
-template <int D>
-class FreeSurfaceAloneOf : public ProjectionTermOf<D> {
- public:
-  FreeSurfaceAloneOf(double rho0, double limit) : rho0_(rho0), limit_(limit) {}
-  std::string describe() const override;
-  std::string reads() const override { return "x m"; }
-  std::string writes() const override { return "free"; }
-  void apply(ProjectionStage stage, ProjectionStepOf<D>& st) override;
-
- private:
-  double rho0_, limit_;
+  double rho0_, limit_, alone_;
 };
 
 extern template class FreeSurfaceByDensityOf<2>;
 extern template class FreeSurfaceByDensityOf<3>;
 extern template class FreeSurfaceByDivergenceOf<2>;
 extern template class FreeSurfaceByDivergenceOf<3>;
-extern template class FreeSurfaceAloneOf<2>;
-extern template class FreeSurfaceAloneOf<3>;
 
 }  // namespace sph::terms

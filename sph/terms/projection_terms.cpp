@@ -20,9 +20,9 @@ ProjectionTermListOf<D> projection_terms(const Parameters& p, const kernels::Ker
   // The density criterion sets every particle's flag; the divergence one adds to it.
   add(std::make_unique<FreeSurfaceByDensityOf<D>>(p.density, p.free_surface_beta));
   const double divr = free_surface_divr_of(p);
-  if (divr > 0) add(std::make_unique<FreeSurfaceByDivergenceOf<D>>(p.density, divr));
   const double alone = free_surface_alone_of(p);
-  if (alone > 0) add(std::make_unique<FreeSurfaceAloneOf<D>>(p.density, alone));
+  if (divr > 0 || alone > 0)
+    add(std::make_unique<FreeSurfaceByDivergenceOf<D>>(p.density, divr, alone));
   add(std::make_unique<PressureProjectionOf<D>>(p));
   if (p.xsph > 0) add(std::make_unique<XsphOf<D>>(p.xsph));
   if (p.shifting > 0) {

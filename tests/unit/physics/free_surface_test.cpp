@@ -42,7 +42,7 @@ TEST(FreeSurface, PositionDivergenceFlagsTheTopRowEvenWhenPacked) {
     sph::neighbors::build_pairs(s.x, rows, kernel, pairs);
     std::vector<char> flag(nx * ny, 0);
     const std::vector<double> rho(nx * ny, 0.99 * rho0);
-    sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, flag);
+    sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, 0.0, flag);
     for (int i = 3; i < nx - 3; ++i) {
       EXPECT_TRUE(flag[(ny - 1) * nx + i]) << "top row, squeeze " << squeeze;
       EXPECT_FALSE(flag[(ny - 3) * nx + i]) << "third row, squeeze " << squeeze;
@@ -76,7 +76,7 @@ TEST(FreeSurface, PositionDivergenceLeavesACompressedSurfaceParticleItsPressure)
     std::vector<double> rho(n, 0.99 * rho0);
     rho[top] = rho_top;
     std::vector<char> flag(n, 0);
-    sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, flag);
+    sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, 0.0, flag);
     EXPECT_EQ(flag[top] != 0, rho_top < rho0) << "rho " << rho_top;
     EXPECT_TRUE(flag[top - 1]) << "its neighbour on the surface, rho 0.99 rho0";
   }
@@ -116,8 +116,8 @@ TEST(FreeSurface, AParticleAloneAtAWallIsFreeWhateverItsDensity) {
   sph::neighbors::build_pairs(s.x, rows, kernel, pairs);
   const std::vector<double> rho(n, 1.04 * rho0);   // pressed: the divergence criterion flags none
   std::vector<char> flag(n, 0);
-  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, flag), 0);
-  EXPECT_EQ(sph::physics::flag_free_surface_alone(s, pairs, rho0, 0.5, flag), 1);
+  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, 0.0, flag), 0);
+  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 1.5, 0.5, flag), 1);
   EXPECT_TRUE(flag[alone]);
   const int top_middle = block + 5 * 10 + 5, inside = block + 2 * 10 + 5;
   EXPECT_FALSE(flag[top_middle]);
@@ -125,5 +125,8 @@ TEST(FreeSurface, AParticleAloneAtAWallIsFreeWhateverItsDensity) {
   for (int k = 0; k < block; ++k) EXPECT_FALSE(flag[k]) << "wall particle " << k;
   // Off (a limit of 0): nothing.
   std::vector<char> none(n, 0);
-  EXPECT_EQ(sph::physics::flag_free_surface_alone(s, pairs, rho0, 0.0, none), 0);
+  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 0.0, 0.0, none), 0);
+  // The alone criterion by itself (FSDIVR 0) flags the same particle.
+  EXPECT_EQ(sph::physics::flag_free_surface_divergence(s, pairs, rho, rho0, 0.0, 0.5, none), 1);
+  EXPECT_TRUE(none[alone]);
 }

@@ -73,17 +73,27 @@ TEST(ProjectionTerms, TheListFollowsTheScene) {
   const auto k = kernel_of(bare.p);
   EXPECT_EQ(names(list(bare, k)), (std::vector<std::string>{"viscosity: N", "free surface",
                                                             "pressure Poi", "wall guard: "}));
+  // One term takes both divergence criteria, in one pass; either alone keeps it.
   Built plain = tank("");
   EXPECT_EQ(plain.p.free_surface_divr, sph::kDefaultFreeSurfaceDivr2);
   EXPECT_EQ(plain.p.free_surface_alone, sph::kDefaultFreeSurfaceAlone2);
-  EXPECT_EQ(names(list(plain, k)),
-            (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
-                                      "free surface", "pressure Poi", "wall guard: "}));
+  const auto pt = list(plain, k);
+  EXPECT_EQ(names(pt), (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
+                                                 "pressure Poi", "wall guard: "}));
+  EXPECT_NE(pt[2]->describe().find("div r < 1.5"), std::string::npos) << pt[2]->describe();
+  EXPECT_NE(pt[2]->describe().find("alone at a wall"), std::string::npos) << pt[2]->describe();
+  for (const char* one : {"free_surface_divr 0", "free_surface_alone 0"}) {
+    Built b = tank(one);
+    EXPECT_EQ(names(list(b, k)),
+              (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
+                                        "pressure Poi", "wall guard: "}))
+        << one;
+  }
   Built all = tank("xsph 0.5\nshifting 0.5\nfree_surface_divr 1.5");
   const auto t = list(all, k);
   EXPECT_EQ(names(t), (std::vector<std::string>{"viscosity: N", "free surface", "free surface",
-                                                "free surface", "pressure Poi", "XSPH chi = 0",
-                                                "particle shi", "wall guard: "}));
+                                                "pressure Poi", "XSPH chi = 0", "particle shi",
+                                                "wall guard: "}));
   for (const auto& term : t) {
     EXPECT_FALSE(term->reads().empty());
     EXPECT_NE(sph::terms::term_line(*term).find(" -> "), std::string::npos);
@@ -110,9 +120,9 @@ TEST(ProjectionTerms, EachTermActsInItsOwnStagesOnly) {
   // The stages each term acts in (the viscosity's Correction only when implicit: not here).
   const std::vector<std::vector<ProjectionStage>> own = {
       {ProjectionStage::Predictor},   {ProjectionStage::FreeSurface},
-      {ProjectionStage::FreeSurface}, {ProjectionStage::FreeSurface},
-      {ProjectionStage::Pressure},    {ProjectionStage::Motion},
-      {ProjectionStage::Placement},   {ProjectionStage::Placement}};
+      {ProjectionStage::FreeSurface}, {ProjectionStage::Pressure},
+      {ProjectionStage::Motion},      {ProjectionStage::Placement},
+      {ProjectionStage::Placement}};
   ASSERT_EQ(terms.size(), own.size());
   const ProjectionStage all[] = {ProjectionStage::Predictor, ProjectionStage::FreeSurface,
                                  ProjectionStage::Pressure,  ProjectionStage::Correction,
