@@ -111,6 +111,8 @@ std::vector<ParameterField> make_table() {
        FieldKind::Integer, kHydro, false, INTEGER(ppe_divergence)},
       {"SHIFT", "shifting", "-", "particle shifting A (Lind et al. 2012), 0 = off", FieldKind::Real,
        kHydro, false, REAL(shifting)},
+      {"SHIFTV", "shift_velocity", "-", "with SHIFT: 1, a shifted particle's velocity is corrected by its Taylor step (Lind et al. 2012); 0, it keeps its velocity",
+       FieldKind::Integer, kHydro, false, INTEGER(shift_velocity)},
       {"PPEALPHA", "ppe_alpha", "-", "weight of the density-invariant source (1 with PPEDIV 0: book)",
        FieldKind::Real, kHydro, false, REAL(ppe_alpha)},
       {"SCHEME", "scheme", "-", "water scheme: projection (book 2.3.4) or weakly-compressible (eq. 6.2)",
@@ -312,6 +314,7 @@ std::vector<std::string> check_parameters(const Parameters& p) {
     need(p.ppe_divergence == 0 || p.ppe_divergence == 1, "PPEDIV", "must be 0 or 1");
     need(p.ppe_alpha >= 0 && p.ppe_alpha <= 1, "PPEALPHA", "must lie in [0, 1]");
     need(p.shifting >= 0 && p.shifting <= 20, "SHIFT", "must lie in [0, 20]");
+    need(p.shift_velocity == 0 || p.shift_velocity == 1, "SHIFTV", "must be 0 or 1");
     need(p.ppe_divergence == 1 || p.ppe_alpha > 0, "PPEALPHA", "must be positive when PPEDIV is 0");
   }
   if (p.mode == Mode::Water) {

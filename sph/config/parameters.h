@@ -112,6 +112,7 @@ struct Parameters {
   // mixes in the divergence-free source (Asai et al. 2012) for a smoother pressure.
   long ppe_divergence = 1;          // 1: include (div u*)/dt, 0: density source only
   double shifting = 0.0;            // A of the particle shifting of Lind et al. 2012 (0: off)
+  long shift_velocity = 1;          // 1: a shifted particle's velocity follows by a Taylor step
   double ppe_alpha = 0.02;          // weight of the density-invariant term
 
   // Water (NNB = 1): the scheme, and the weakly compressible one's constants (eq. 6.2)

@@ -27,7 +27,8 @@ ProjectionTermListOf<D> projection_terms(const Parameters& p, const kernels::Ker
   if (p.xsph > 0) add(std::make_unique<XsphOf<D>>(p.xsph));
   if (p.shifting > 0) {
     const double w_dx = std::visit([&](const auto& k) { return k.W(p.spacing); }, kernel);
-    add(std::make_unique<ParticleShiftingOf<D>>(p.shifting, p.smoothing_length, p.spacing, w_dx));
+    add(std::make_unique<ParticleShiftingOf<D>>(p.shifting, p.smoothing_length, p.spacing, w_dx,
+                                                   p.shift_velocity != 0));
   }
   add(std::make_unique<WallGuardOf<D>>(p.spacing));
   return t;

@@ -7,7 +7,9 @@
 # (R = 0.2, n = 4) keeps the deposit regular: at A = 16 at least 95 % of the particles do
 # (40 % at A = 4 without the anti-clumping term, the version before). With the implicit
 # viscous step after the projection (viscous_split after, 2026-12-25) the share sits at the
-# bound: 94.0 / 95.9 / 94.6 % at A = 12 / 16 / 20 (96.6 % at A = 12 with the Strang split).
+# bound: 94.0 / 95.9 / 94.6 % at A = 12 / 16 / 20 (96.6 % at A = 12 with the Strang split);
+# with the shifted velocity corrected by its Taylor step (shift_velocity 1, the default since)
+# 96.1 % at A = 16.
 set -eu
 B=$1; S=$2
 W=$(mktemp -d "${TMPDIR:-/tmp}/geosph-order.XXXXXX")

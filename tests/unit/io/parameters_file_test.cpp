@@ -44,6 +44,7 @@ sph::Parameters distinct(sph::Mode mode) {
   p.noslip_beta_max = 2.5;
   p.ppe_tolerance = 1e-8;
   p.ppe_divergence = 0;
+  p.shift_velocity = 0;
   p.gradient_correction = 1;
   p.ppe_alpha = 0.5;
   p.cohesion = 1200.0;
