@@ -43,10 +43,13 @@ inline void sort_row(int* first, int* last) {
 // the block as serially (each found once, from its lower row, then transposed); a row's
 // partners below and above the block, found from the row itself, lead and end it, each run
 // sorted in place (few: the rows are near each other in index order). `low` and `high` hold
-// those counts.
-template <class Visit>
-void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor,
-               std::vector<int>& low, std::vector<int>& high) {
+// those counts. The first pass, which counts, keeps the pairs the second writes (those below
+// the block and those above the row) in its thread's `kept`, so that no row is searched twice.
+template <class Visit, class Work>
+void fill_rows(int n, Visit&& visit, NeighborRows& out, Work& work) {
+  std::vector<int>& cursor = work.cursor;
+  std::vector<int>& low = work.low;
+  std::vector<int>& high = work.high;
   if (run_serial(n)) {
     // The pairs found (partners above each row, in the order found) are kept in `high`,
     // each row's end in `low`, so that the second pass reads them instead of searching again.
@@ -78,6 +81,12 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
   cursor.resize(n);
   low.resize(n);
   high.resize(n);
+  work.kept_end.resize(n);
+#ifdef _OPENMP
+  if (static_cast<int>(work.kept.size()) < omp_get_max_threads()) work.kept.resize(omp_get_max_threads());
+#else
+  if (work.kept.empty()) work.kept.resize(1);
+#endif
   // Blocks of equal work from the rows of the last search (the caller's `out`, when it holds
   // one of this size): the rows of a wall layer or a sparse edge are shorter.
   if (out.offset.size() != static_cast<std::size_t>(n) + 1) out.offset.assign(n + 1, 0);
@@ -86,6 +95,13 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
   {
     int a, b;
     thread_block(previous, n, a, b);
+#ifdef _OPENMP
+    std::vector<int>& kept = work.kept[omp_get_thread_num()];
+#else
+    std::vector<int>& kept = work.kept[0];
+#endif
+    kept.clear();
+    int* kept_end = work.kept_end.data();
 #pragma omp barrier
     for (int i = a; i < b; ++i) {
       int c = 0, below = 0, above = 0;
@@ -93,10 +109,12 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
         ++c;
         below += j < a;
         above += j >= b;
+        if (j < a || j > i) kept.push_back(j);
       });
       out.offset[i + 1] = c;
       low[i] = below;
       high[i] = above;
+      kept_end[i] = static_cast<int>(kept.size());
     }
 #pragma omp barrier
 #pragma omp single
@@ -108,15 +126,16 @@ void fill_rows(int n, Visit&& visit, NeighborRows& out, std::vector<int>& cursor
     int* index = out.index.data();
     int* next = cursor.data();
     for (int i = a; i < b; ++i) next[i] = out.offset[i] + low[i];
-    for (int i = a; i < b; ++i) {
+    for (int i = a, k = 0; i < b; ++i) {
       int* lead = index + out.offset[i];
       int* tail = index + out.offset[i + 1] - high[i];
       int* const tail0 = tail;
-      visit(i, a, i + 1, [&](int j) {
+      for (; k < kept_end[i]; ++k) {
+        const int j = kept[k];
         if (j < a) *lead++ = j;
         else if (j >= b) *tail++ = j;
         else index[next[j]++] = i;
-      });
+      }
       sort_row(index + out.offset[i], lead);
       sort_row(tail0, tail);
     }
@@ -155,12 +174,21 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     cells_d *= nc_d[d];
   }
 
-  if (cells_d <= std::max(4.0 * n, 4096.0)) {
+  // Cells of half the radius where their grid is still compact: the 5^D cells around a
+  // particle's cell cover (2.5 r)^D against the (3 r)^D of 3^D cells of side r, so that 30 %
+  // (2D) and 42 % (3D) fewer candidates are tested for the same rows.
+  double half_d = 1.0;
+  for (int d = 0; d < D; ++d) half_d *= std::floor((hi[d] - lo[d]) * 2.0 * inv) + 1.0;
+  const double compact = std::max(4.0 * n, 4096.0);
+  if (cells_d <= compact) {
     // Compact scene: a dense grid of cells filled by a counting sort, O(N). Cell c of
     // coordinates (c_0, .., c_{D-1}) is c_0 + nc_0 (c_1 + nc_1 c_2): a run of cells along x is
-    // contiguous, so each row of the 3^(D-1) neighbour rows is one range of `order`.
+    // contiguous, so each row of the (2 reach + 1)^(D-1) neighbour rows is one range of `order`.
+    const int reach = half_d <= compact ? 2 : 1;   // cells of side radius / reach
+    const double cinv = reach * inv;
     int nc[D];
-    for (int d = 0; d < D; ++d) nc[d] = static_cast<int>(nc_d[d]);
+    for (int d = 0; d < D; ++d)
+      nc[d] = static_cast<int>(std::floor((hi[d] - lo[d]) * cinv) + 1.0);
     std::size_t ncells = 1;
     for (int d = 0; d < D; ++d) ncells *= static_cast<std::size_t>(nc[d]);
     std::vector<int>& cell = work.cell;
@@ -172,7 +200,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     for (int i = 0; i < n; ++i) {
       int c = 0;
       for (int d = D - 1; d >= 0; --d)
-        c = c * nc[d] + std::min(nc[d] - 1, static_cast<int>((x[i][d] - lo[d]) * inv));
+        c = c * nc[d] + std::min(nc[d] - 1, static_cast<int>((x[i][d] - lo[d]) * cinv));
       cell[i] = c;
       ++start[cell[i] + 1];
     }
@@ -201,15 +229,15 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     auto rows_of = [&](int i, auto&& row) {
       const int cx = cell[i] % nc[0];
       const int rest = cell[i] / nc[0];
-      const int x0 = std::max(0, cx - 1), x1 = std::min(nc[0] - 1, cx + 1);
+      const int x0 = std::max(0, cx - reach), x1 = std::min(nc[0] - 1, cx + reach);
       if constexpr (D == 2) {
         const int cy = rest;
-        for (int yy = std::max(0, cy - 1); yy <= std::min(nc[1] - 1, cy + 1); ++yy)
+        for (int yy = std::max(0, cy - reach); yy <= std::min(nc[1] - 1, cy + reach); ++yy)
           row(yy * nc[0] + x0, yy * nc[0] + x1);
       } else {
         const int cy = rest % nc[1], cz = rest / nc[1];
-        for (int zz = std::max(0, cz - 1); zz <= std::min(nc[2] - 1, cz + 1); ++zz)
-          for (int yy = std::max(0, cy - 1); yy <= std::min(nc[1] - 1, cy + 1); ++yy) {
+        for (int zz = std::max(0, cz - reach); zz <= std::min(nc[2] - 1, cz + reach); ++zz)
+          for (int yy = std::max(0, cy - reach); yy <= std::min(nc[1] - 1, cy + reach); ++yy) {
             const int base = (zz * nc[1] + yy) * nc[0];
             row(base + x0, base + x1);
           }
@@ -237,7 +265,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
         }
       });
     };
-    fill_rows(n, visit, out, work.cursor, work.low, work.high);
+    fill_rows(n, visit, out, work);
     return;
   }
 
@@ -300,7 +328,7 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
         }
     }
   };
-  fill_rows(n, visit, out, work.cursor, work.low, work.high);
+  fill_rows(n, visit, out, work);
 }
 
 template void cell_search(const std::vector<Vec2>& x, double radius, NeighborRows& out,

@@ -23,6 +23,10 @@ template <class V>
 struct CellSearchWork {
   std::vector<int> cell, start, order, cursor;
   std::vector<int> low, high;   // per row: partners below / above its thread's block (serially: the pairs found)
+  // In parallel, each thread's pairs of the first pass that its second pass writes, and where
+  // each row's end in them.
+  std::vector<std::vector<int>> kept;
+  std::vector<int> kept_end;
   std::vector<V> xs;
   std::vector<char> flag_sorted, cell_flagged;   // with `skip`: the flags in cell order; cells all flagged
   // periodic_cell_search: the particles with their images, whose owner each is, their rows.
@@ -31,7 +35,8 @@ struct CellSearchWork {
   NeighborRows all;
 };
 
-// All j != i with |x_i - x_j| < radius, by linked cells of side `radius`; V is Vec2 or Vec3.
+// All j != i with |x_i - x_j| < radius, by linked cells of side `radius` (of radius / 2 where
+// that grid is compact); V is Vec2 or Vec3.
 // With `skip` (one flag per particle), not the pairs of two flagged particles: a flagged
 // particle does not scan the cells that hold flagged particles only (the wall layers of a
 // scene, most of a 3D terrain).
