@@ -75,6 +75,18 @@ ViscosityLawOf<D> bingham_viscosity(const Parameters& p) {
   const BinghamMaterial mat = bingham_material(p);
   const double dx = p.spacing, beta_max = p.noslip_beta_max;
   const bool coulomb = p.wall_friction > 0;
+  if (mat.cohesion == 0.0 && mat.tan_phi == 0.0) {
+    // No yield stress: the material is the Newtonian fluid of viscosity eta0 (the book's
+    // liquefied sand of 6.2.2 and 6.3, "an equivalent viscous fluid"). Eq. 4.6 gives eta0 at
+    // every shear rate but zero, where it is 0 / 0 and the cap would make the fluid at rest
+    // rigid; no shear rate is computed.
+    const double eta0 = mat.eta0;
+    return [eta0](const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>&,
+                  const std::vector<double>&, std::vector<double>& mu) {
+      mu.assign(s.size(), eta0);
+      return eta0;
+    };
+  }
   auto gamma = std::make_shared<std::vector<double>>();
   return [mat, dx, beta_max, gamma, coulomb](
              const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& pairs,

@@ -49,7 +49,8 @@ void shear_rate(const ParticleSetOf<D>& s, const neighbors::PairListOf<Vec<D>>& 
 // The ViscosityLaw of the projection scheme for NNB = 2: mu_i = eta'_i for material particles
 // from gamma_dot and the pressure at the start of the step; mu = eta0 on boundary particles (a
 // wall does not yield; its viscosity only enters the Morris pair coefficient, where the
-// material's eta' dominates when it is stiff).
+// material's eta' dominates when it is stiff). A material with c = 0 and phi = 0 has no yield
+// stress: mu = eta0 everywhere, at rest too, and no shear rate is computed.
 template <int D = 2>
 ViscosityLawOf<D> bingham_viscosity(const Parameters& p);
 
