@@ -94,3 +94,32 @@ TEST(Bingham, LawAtRestGivesTheCapEverywhere) {
   EXPECT_DOUBLE_EQ(top, 1e10);
   for (double m : mu) EXPECT_DOUBLE_EQ(m, 1e10);
 }
+
+TEST(Bingham, NoYieldStressIsNewtonianAtRestToo) {
+  // c = 0 and phi = 0: eta0 everywhere, at rest and sheared, whatever the cap.
+  const double dx = 0.01, rho = 1800;
+  auto s = sph::test::material_set(sph::test::square_lattice(10, 10, dx), sph::Mode::Bingham,
+                                   rho * dx * dx, rho);
+  const auto kernel = sph::kernels::BSpline<2>(1.2 * dx);
+  sph::neighbors::NeighborRows rows;
+  sph::neighbors::cell_search(s.x, sph::kernels::support_of(kernel), rows);
+  sph::neighbors::PairList pl;
+  sph::neighbors::build_pairs(s.x, rows, kernel, pl);
+  sph::Parameters p;
+  p.mode = sph::Mode::Bingham;
+  p.spacing = dx;
+  p.viscosity = 2100;
+  p.cohesion = 0;
+  p.friction_angle = 0;
+  p.eta_max = 1e10;
+  std::vector<double> mu;
+  const auto law = ph::bingham_viscosity(p);
+  EXPECT_DOUBLE_EQ(law(s, pl, s.rho, mu), 2100);
+  for (double m : mu) EXPECT_DOUBLE_EQ(m, 2100);
+  for (int i = 0; i < s.size(); ++i) s.v[i] = {3.0 * s.x[i].y, 0.0};
+  EXPECT_DOUBLE_EQ(law(s, pl, s.rho, mu), 2100);
+  for (double m : mu) EXPECT_DOUBLE_EQ(m, 2100);
+  // With a cohesion the same shear gives more than eta0, and rest gives the cap.
+  p.cohesion = 50;
+  EXPECT_GT(ph::bingham_viscosity(p)(s, pl, s.rho, mu), 2100);
+}
