@@ -119,7 +119,7 @@ TEST(Bingham, NoYieldStressIsNewtonianAtRestToo) {
   for (int i = 0; i < s.size(); ++i) s.v[i] = {3.0 * s.x[i].y, 0.0};
   EXPECT_DOUBLE_EQ(law(s, pl, s.rho, mu), 2100);
   for (double m : mu) EXPECT_DOUBLE_EQ(m, 2100);
-  // With a cohesion the same shear gives more than eta0, and rest gives the cap.
+  // With a cohesion the same shear gives more than eta0.
   p.cohesion = 50;
   EXPECT_GT(ph::bingham_viscosity(p)(s, pl, s.rho, mu), 2100);
 }
