@@ -24,9 +24,14 @@ count() {  # scene steps -> mallocs
   "$B/fc" -C "$d" >/dev/null 2>&1
   OMP_NUM_THREADS=1 LD_PRELOAD="$LIB" "$B/dlsph" -C "$d" -q 2>&1 >/dev/null | awk '$1 == "mallocs" {print $2}'
 }
-for scene in dambreak dambreak-wc column-collapse shear-mcc shaking-table-hamada liquefied-block-coupled; do
-  a=$(count "$S/data/$scene/scene.txt" $N)
-  b=$(count "$S/data/$scene/scene.txt" $((8 * N)))
+# The dam break with particle shifting (and its Taylor step), which no scene of data/ runs.
+mkdir -p "$W/scenes/dambreak-shifting"
+{ cat "$S/data/dambreak/scene.txt"; echo "shifting 1"; } > "$W/scenes/dambreak-shifting/scene.txt"
+for scene in dambreak dambreak-shifting dambreak-wc column-collapse shear-mcc shaking-table-hamada liquefied-block-coupled; do
+  f="$S/data/$scene/scene.txt"
+  [ -f "$f" ] || f="$W/scenes/$scene/scene.txt"
+  a=$(count "$f" $N)
+  b=$(count "$f" $((8 * N)))
   [ -n "$a" ] && [ -n "$b" ] || fail "$scene: no count (did the run fail?)"
   extra=$((b - a))
   echo "$scene: $a allocations in $N steps, $b in $((8 * N)): $extra for $((7 * N)) more steps"
