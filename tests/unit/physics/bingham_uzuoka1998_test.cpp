@@ -74,52 +74,54 @@ TEST(Bingham, ShearRateInvariant) {
   EXPECT_NEAR(centre_rate(1.0, 0, 0, 1.0), 0.0, 1e-9);
 }
 
-TEST(Bingham, LawAtRestGivesTheCapEverywhere) {
-  // A zero-strain-rate start: every material particle gets eta_max, no NaN.
-  const double dx = 0.01, rho = 2000;
-  auto s = sph::test::material_set(sph::test::square_lattice(10, 10, dx), sph::Mode::Bingham,
-                                   rho * dx * dx, rho);
+namespace {
+// A 10 x 10 lattice at rest, 1 cm, with its pairs (h = 1.2 dx), and the parameters of a law.
+struct Block {
+  sph::ParticleSet s;
+  sph::neighbors::PairList pl;
+};
+Block block_at_rest(double rho) {
+  const double dx = 0.01;
+  Block b{sph::test::material_set(sph::test::square_lattice(10, 10, dx), sph::Mode::Bingham,
+                                  rho * dx * dx, rho),
+          {}};
   const auto kernel = sph::kernels::BSpline<2>(1.2 * dx);
   sph::neighbors::NeighborRows rows;
-  sph::neighbors::cell_search(s.x, sph::kernels::support_of(kernel), rows);
-  sph::neighbors::PairList pl;
-  sph::neighbors::build_pairs(s.x, rows, kernel, pl);
+  sph::neighbors::cell_search(b.s.x, sph::kernels::support_of(kernel), rows);
+  sph::neighbors::build_pairs(b.s.x, rows, kernel, b.pl);
+  return b;
+}
+sph::Parameters law_parameters(double eta0, double c, double phi_deg, double eta_max) {
   sph::Parameters p;
   p.mode = sph::Mode::Bingham;
-  p.spacing = dx;
-  p.cohesion = 100;
-  p.eta_max = 1e10;
+  p.spacing = 0.01;
+  p.viscosity = eta0;
+  p.cohesion = c;
+  p.friction_angle = phi_deg;
+  p.eta_max = eta_max;
+  return p;
+}
+}  // namespace
+
+TEST(Bingham, LawAtRestGivesTheCapEverywhere) {
+  // A zero-strain-rate start: every material particle gets eta_max, no NaN.
+  Block b = block_at_rest(2000);
   std::vector<double> mu;
-  const double top = ph::bingham_viscosity(p)(s, pl, s.rho, mu);
+  const double top = ph::bingham_viscosity(law_parameters(1.0, 100, 0, 1e10))(b.s, b.pl, b.s.rho, mu);
   EXPECT_DOUBLE_EQ(top, 1e10);
   for (double m : mu) EXPECT_DOUBLE_EQ(m, 1e10);
 }
 
 TEST(Bingham, NoYieldStressIsNewtonianAtRestToo) {
   // c = 0 and phi = 0: eta0 everywhere, at rest and sheared, whatever the cap.
-  const double dx = 0.01, rho = 1800;
-  auto s = sph::test::material_set(sph::test::square_lattice(10, 10, dx), sph::Mode::Bingham,
-                                   rho * dx * dx, rho);
-  const auto kernel = sph::kernels::BSpline<2>(1.2 * dx);
-  sph::neighbors::NeighborRows rows;
-  sph::neighbors::cell_search(s.x, sph::kernels::support_of(kernel), rows);
-  sph::neighbors::PairList pl;
-  sph::neighbors::build_pairs(s.x, rows, kernel, pl);
-  sph::Parameters p;
-  p.mode = sph::Mode::Bingham;
-  p.spacing = dx;
-  p.viscosity = 2100;
-  p.cohesion = 0;
-  p.friction_angle = 0;
-  p.eta_max = 1e10;
+  Block b = block_at_rest(1800);
   std::vector<double> mu;
-  const auto law = ph::bingham_viscosity(p);
-  EXPECT_DOUBLE_EQ(law(s, pl, s.rho, mu), 2100);
+  const auto law = ph::bingham_viscosity(law_parameters(2100, 0, 0, 1e10));
+  EXPECT_DOUBLE_EQ(law(b.s, b.pl, b.s.rho, mu), 2100);
   for (double m : mu) EXPECT_DOUBLE_EQ(m, 2100);
-  for (int i = 0; i < s.size(); ++i) s.v[i] = {3.0 * s.x[i].y, 0.0};
-  EXPECT_DOUBLE_EQ(law(s, pl, s.rho, mu), 2100);
+  for (int i = 0; i < b.s.size(); ++i) b.s.v[i] = {3.0 * b.s.x[i].y, 0.0};
+  EXPECT_DOUBLE_EQ(law(b.s, b.pl, b.s.rho, mu), 2100);
   for (double m : mu) EXPECT_DOUBLE_EQ(m, 2100);
   // With a cohesion the same shear gives more than eta0.
-  p.cohesion = 50;
-  EXPECT_GT(ph::bingham_viscosity(p)(s, pl, s.rho, mu), 2100);
+  EXPECT_GT(ph::bingham_viscosity(law_parameters(2100, 50, 0, 1e10))(b.s, b.pl, b.s.rho, mu), 2100);
 }
