@@ -23,6 +23,7 @@
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
 #include "sph/io/atomic_file.h"
+#include "sph/geometry/lattice_spacing.h"
 #include "sph/io/column_table.h"
 #include "sph/io/parameters_file.h"
 
@@ -200,12 +201,31 @@ int hydrostatic(const std::string& dir, sph::cli::Parser& cli) {
     }
     return n ? std::sqrt(se / n) / (par.density * g * H) : 0.0;
   };
+  // The surface rows' pairing (docs/validation.md, "The surface row pairs up"): the share of
+  // the particles of the two top rows (within 2 dx of the initial surface H) whose nearest
+  // neighbour is nearer than 0.5 dx, the largest over the frames, and the same below them.
+  auto paired_shares = [&](const Frame& fr, double& band, double& interior) {
+    const std::vector<double> nn = sph::geometry::nearest_neighbour_distances(fr.x);
+    int nb = 0, pb = 0, ni = 0, pi = 0;
+    for (std::size_t i = 0; i < fr.x.size(); ++i) {
+      const bool surface = fr.x[i].y > H - 2 * dx;
+      const bool paired = nn[i] < 0.5 * dx;
+      (surface ? nb : ni) += 1;
+      (surface ? pb : pi) += paired;
+    }
+    band = nb ? static_cast<double>(pb) / nb : 0.0;
+    interior = ni ? static_cast<double>(pi) / ni : 0.0;
+  };
   std::vector<double> per_frame;
-  double vmax = 0.0, top = 0.0;
+  double vmax = 0.0, top = 0.0, paired_band = 0.0, paired_interior = 0.0;
   for (const Frame& fr : frames) {
     if (fr.time < f.time - window - 1e-12) continue;
     per_frame.push_back(frame_rms(fr, top));
     for (const Vec2& v : fr.v) vmax = std::max(vmax, norm(v));
+    double band, interior;
+    paired_shares(fr, band, interior);
+    paired_band = std::max(paired_band, band);
+    paired_interior = std::max(paired_interior, interior);
   }
   const int nf = static_cast<int>(per_frame.size());
   std::sort(per_frame.begin(), per_frame.end());
@@ -225,6 +245,8 @@ int hydrostatic(const std::string& dir, sph::cli::Parser& cli) {
   std::printf("pressure_rms_error_over_rho_g_H %.5f\n", rms);
   std::printf("pressure_rms_error_largest_frame %.5f\n", rms_max);
   std::printf("max_velocity_over_sqrt_gH %.5f\n", vrel);
+  std::printf("surface_rows_paired_share %.4f\n", paired_band);
+  std::printf("interior_paired_share %.4f\n", paired_interior);
   if (bound > 0 && (rms > bound || vrel > bound)) {
     std::fprintf(stderr, "validate: error above the bound %g\n", bound);
     return 3;

@@ -31,3 +31,10 @@ awk -v w="$(worst 0)" 'BEGIN { exit !(w > 0.05) }' || fail "the density criterio
 awk -v w="$(worst default)" 'BEGIN { exit !(w < 0.03) }' || fail "with the divergence criterion a frame is $(worst default) off (bound 0.03)"
 awk -v v="$(speed default)" -v v0="$(speed 0)" 'BEGIN { exit !(v < 0.06 && v < v0) }' ||
   fail "with the divergence criterion the largest speed is $(speed default) of sqrt(g H) (density alone $(speed 0); bound 0.06 and below it)"
+# The pairing of the surface rows (docs/validation.md, "The surface row pairs up"): reported;
+# the interior below them keeps its lattice (no particle within 0.5 dx of another in more than
+# 1 % of it, in any frame of the last 1 s).
+paired() { awk -v k="$2" '$1 == k {print $2}' "$W/v$1.txt"; }
+echo "paired within 0.5 dx, default: surface rows $(paired default surface_rows_paired_share), interior $(paired default interior_paired_share)"
+awk -v p="$(paired default interior_paired_share)" 'BEGIN { exit !(p != "" && p < 0.01) }' ||
+  fail "the interior of the tank pairs up ($(paired default interior_paired_share) of it)"
