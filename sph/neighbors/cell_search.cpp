@@ -174,16 +174,16 @@ void cell_search(const std::vector<V>& x, double radius, NeighborRows& out,
     cells_d *= nc_d[d];
   }
 
-  // Cells of half the radius where their grid is still compact: the 5^D cells around a
-  // particle's cell cover (2.5 r)^D against the (3 r)^D of 3^D cells of side r, so that 30 %
-  // (2D) and 42 % (3D) fewer candidates are tested for the same rows.
-  double half_d = 1.0;
-  for (int d = 0; d < D; ++d) half_d *= std::floor((hi[d] - lo[d]) * 2.0 * inv) + 1.0;
   const double compact = std::max(4.0 * n, 4096.0);
   if (cells_d <= compact) {
     // Compact scene: a dense grid of cells filled by a counting sort, O(N). Cell c of
     // coordinates (c_0, .., c_{D-1}) is c_0 + nc_0 (c_1 + nc_1 c_2): a run of cells along x is
     // contiguous, so each row of the (2 reach + 1)^(D-1) neighbour rows is one range of `order`.
+    // Cells of half the radius where their grid is still compact: the 5^D cells around a
+    // particle's cell cover (2.5 r)^D against the (3 r)^D of 3^D cells of side r, so that 30 %
+    // (2D) and 42 % (3D) fewer candidates are tested for the same rows.
+    double half_d = 1.0;
+    for (int d = 0; d < D; ++d) half_d *= std::floor((hi[d] - lo[d]) * 2.0 * inv) + 1.0;
     const int reach = half_d <= compact ? 2 : 1;   // cells of side radius / reach
     const double cinv = reach * inv;
     int nc[D];
