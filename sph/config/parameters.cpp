@@ -44,6 +44,8 @@ std::vector<ParameterField> make_table() {
       {"DT", "dt", "s", "time interval", FieldKind::Real, kAll, true, REAL(dt)},
       {"NOUT", "output_every", "steps", "file output interval", FieldKind::Integer, kAll, false,
        INTEGER(output_every)},
+      {"NHIST", "history_every", "steps", "STEP.DAT interval (0: the file output interval)",
+       FieldKind::Integer, kAll, false, INTEGER(history_every)},
       {"NSCREEN", "screen_every", "steps", "screen output interval", FieldKind::Integer, kAll,
        false, INTEGER(screen_every)},
       {"DX", "spacing", "m", "initial particle spacing", FieldKind::Real, kAll, true,
@@ -228,6 +230,7 @@ std::vector<std::string> check_parameters(const Parameters& p) {
   need(p.steps >= 0, "NSTEP", "total steps must not be negative");
   need(p.dt > 0, "DT", "time interval must be positive");
   need(p.output_every > 0, "NOUT", "file output interval must be at least 1");
+  need(p.history_every >= 0, "NHIST", "STEP.DAT interval must not be negative (0: NOUT)");
   need(p.screen_every > 0, "NSCREEN", "screen output interval must be at least 1");
   need(p.spacing > 0, "DX", "particle spacing must be positive");
   need(p.smoothing_length > 0, "H", "smoothing length must be positive");

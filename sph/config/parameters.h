@@ -28,6 +28,7 @@ struct Parameters {
   long steps = 100;                 // total steps
   double dt = 1.0e-3;               // time interval [s]
   long output_every = 10;           // steps between file outputs
+  long history_every = 0;           // steps between STEP.DAT rows (0: output_every)
   long screen_every = 50;           // steps between progress lines
   double spacing = 0.01;            // initial particle spacing dx [m]
   double smoothing_length = 0.01;   // kernel h [m] (support 2h for the B-spline)

@@ -461,6 +461,10 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         if (log) *log << opt.caller << ": " << stop_note << "\n";
       }
       const bool output_step = step % p.output_every == 0 || k == p.steps || at_rest;
+      // STEP.DAT between frames (NHIST): the state as it stands, without the scheme's output
+      // preparation (it sets only fields STEP.DAT does not carry).
+      if (!output_step && p.history_every > 0 && step % p.history_every == 0)
+        stepf.write(s, step, time);
       if (output_step) {
         if constexpr (D == 2)
           if (is_elastoplastic(p.mode)) health_check(s, p, opt, step, time, sum, last_warned);

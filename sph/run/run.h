@@ -2,7 +2,8 @@
 // The time loop (book 3.1, dlsph.exe): asks the scheme for its stable step, sub-steps
 // when the 2.dat step is too large (or stops with the reason when SUBSTEP = 0), checks every
 // step for non-finite values and particles leaving the domain, writes MOVE.MGF, STEP.DAT and
-// FORCE.DAT (only when the scene has gauges) every NOUT steps, a progress line every NSCREEN
+// FORCE.DAT (only when the scene has gauges) every NOUT steps (STEP.DAT also every NHIST steps
+// when that is set), a progress line every NSCREEN
 // steps on the log stream, checkpoints (CKPTMIN / CKPTSTEPS) with the tables so far put in
 // place, the STATUS file, and the restart state at the end.
 #include <iosfwd>
