@@ -4,6 +4,8 @@
 //   validate_ep shear-mcc DIR      tau-gamma and p-q against the same law at one material point
 //                                  and the closed-form undrained critical state
 //   validate_ep plate DIR          period of the tip against thin-plate theory (3D: beam theory)
+//   validate_ep bar DIR            period of the tip's axial motion against the clamped-free
+//                                  bar (Rayleigh-Love; 2D: a plane-strain strip)
 //   validate_ep column DIR         final runout and height against Lube et al. (2005); with
 //                                  --axisymmetric, a revolved 3D column against Lube (2004)
 // DIR holds 2.dat, STEP.DAT and MOVE.MGF of a run. Measures go to stdout ('name value' rows);
@@ -183,6 +185,54 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
   return verdict(err, cli);
 }
 
+// The first longitudinal mode of a clamped-free bar (data/elastic-bar-3d): the period of the
+// tracked tip's u_x against an::bar_omega.
+int bar(const std::string& dir, sph::cli::Parser& cli) {
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
+  const double W = cli.get_double("--width", H);
+  const bool plane_strain = par.dimension != 3;
+  sph::io::ColumnTable t(dir + "/STEP.DAT");
+  const int ct = t.require("time"), cux = t.require("ux"), cid = t.require("id");
+  std::vector<double> time, ux;
+  int id = 0;
+  for (const auto& b : t.blocks())
+    for (const auto& r : b.rows) {
+      if (id == 0) id = static_cast<int>(r[cid]);
+      if (static_cast<int>(r[cid]) != id) continue;
+      time.push_back(r[ct]);
+      ux.push_back(r[cux]);
+    }
+  const auto c = an::mean_crossings(time, ux);
+  const double T = an::period_from_crossings(c);
+  const double pi = 3.14159265358979323846;
+  const double omega =
+      an::bar_omega(par.young, par.poisson, par.density, L, H, W, plane_strain);
+  const double Tth = 2.0 * pi / omega;
+  const double T1d = 4.0 * L / std::sqrt(par.young / (par.density * (plane_strain ? 1.0 - par.poisson * par.poisson : 1.0)));
+  double amp = 0.0;
+  for (double u : ux) amp = std::max(amp, std::fabs(u));
+  if (cli.has("--series")) {
+    sph::io::AtomicFile f(cli.get("--series"));
+    f.stream() << "# validate_ep bar " << dir << "\n# columns: time[s] ux_tip[m]\n";
+    for (std::size_t k = 0; k < time.size(); ++k) f.stream() << time[k] << " " << ux[k] << "\n";
+    f.commit();
+  }
+  const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
+  std::printf("# bar in its first axial mode (%s) L = %g m, section %g x %g m; theory "
+              "omega^2 = c^2 k^2 / (1 + nu^2 k^2 r^2), k = pi/(2L)\n",
+              plane_strain ? "2D, plane strain" : "3D", L, W, H);
+  std::printf("# columns: measure value\n");
+  std::printf("crossings %zu\n", c.size());
+  std::printf("tip_amplitude_m %.5g\n", amp);
+  std::printf("period_one_dimensional_s %.5g\n", T1d);
+  std::printf("period_theory_s %.5g\n", Tth);
+  std::printf("period_sph_s %.5g\n", T);
+  std::printf("period_signed_error %.5f\n", T > 0 ? (T - Tth) / Tth : 1.0);
+  std::printf("period_rel_error %.5f\n", err);
+  return verdict(err, cli);
+}
+
 int column(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double L0 = cli.get_double("--length", 0.2), H0 = cli.get_double("--height", 0.1);
@@ -243,28 +293,30 @@ int column(const std::string& dir, sph::cli::Parser& cli) {
 
 int body(int argc, char** argv) {
   sph::cli::Parser cli(
-      "validate_ep", "shear-elastic|shear-mcc|plate|column DIR [options]",
+      "validate_ep", "shear-elastic|shear-mcc|plate|bar|column DIR [options]",
       "Validation measures of an elasto-plastic run in DIR (2.dat, STEP.DAT, MOVE.MGF).",
       {{"--series", "", "FILE", "write the compared curves to FILE"},
        {"--max-error", "", "E", "exit status 3 when the main error exceeds E"},
        {"--small", "", "G", "shear-elastic: largest gamma of the small-strain (Hooke) check (0.1)"},
        {"--rate", "", "R", "shear-elastic: frame shear rate [1/s] (0.1)"},
-       {"--length", "", "L", "plate / column: plate length or column length L0 [m] (0.2)"},
-       {"--thickness", "", "H", "plate: thickness [m] (0.02)"},
+       {"--length", "", "L", "plate, bar / column: its length, or the column length L0 [m] (0.2)"},
+       {"--thickness", "", "H", "plate, bar: thickness [m] (0.02)"},
+       {"--width", "", "W", "bar (3D): width across y [m] (the thickness)"},
        {"--height", "", "H0", "column: initial height [m] (0.1)"},
        {"--axisymmetric", "", "", "column: a 3D column turned about x = y = 0; --length is its radius"}},
       2);
   if (!cli.parse(argc, argv)) return 0;
   if (cli.positional().size() != 2) {
-    cli.problem("expected a case (shear-elastic, shear-mcc, plate, column) and a run folder");
+    cli.problem("expected a case (shear-elastic, shear-mcc, plate, bar, column) and a run folder");
     cli.finish();
   }
   const std::string what = cli.positional()[0], dir = cli.positional()[1];
   if (what == "shear-elastic") return shear_elastic(dir, cli);
   if (what == "shear-mcc") return shear_mcc(dir, cli);
   if (what == "plate") return plate(dir, cli);
+  if (what == "bar") return bar(dir, cli);
   if (what == "column") return column(dir, cli);
-  cli.problem("unknown case '" + what + "' (shear-elastic, shear-mcc, plate, column)");
+  cli.problem("unknown case '" + what + "' (shear-elastic, shear-mcc, plate, bar, column)");
   cli.finish();
   return 2;
 }

@@ -93,6 +93,16 @@ double beam_omega(double young, double rho, double length, double thickness) {
   return std::sqrt(young * thickness * thickness * std::pow(k, 4) / (12.0 * rho));
 }
 
+double bar_omega(double young, double poisson, double rho, double length, double thickness,
+                 double width, bool plane_strain) {
+  const double k = 0.5 * 3.14159265358979323846 / length;
+  const double c2 = plane_strain ? young / (rho * (1.0 - poisson * poisson)) : young / rho;
+  const double nu = plane_strain ? poisson / (1.0 - poisson) : poisson;
+  const double r2 = plane_strain ? thickness * thickness / 12.0
+                                 : (width * width + thickness * thickness) / 12.0;
+  return std::sqrt(c2 * k * k / (1.0 + nu * nu * k * k * r2));
+}
+
 double plate_omega(double young, double poisson, double rho, double length, double thickness) {
   const double k = geometry::kCantileverKL / length;
   return std::sqrt(young * thickness * thickness * std::pow(k, 4) /

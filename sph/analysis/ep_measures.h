@@ -35,6 +35,16 @@ double plate_omega(double young, double poisson, double rho, double length, doub
 // plate): omega^2 = E H^2 k^4 / (12 rho), without the plane-strain factor.
 double beam_omega(double young, double rho, double length, double thickness);
 
+// Angular frequency of the first longitudinal mode of a bar clamped at one end and free at the
+// other, omega = (pi / 2L) c, with the lateral inertia of Rayleigh and Love (the Love rod; Graff
+// 1975, Wave Motion in Elastic Solids): omega^2 = c^2 k^2 / (1 + nu^2 k^2 r^2), k = pi / (2L),
+// r^2 the section's polar radius of gyration. 3D (a bar of section width x thickness with
+// free sides): c^2 = E / rho, r^2 = (width^2 + thickness^2) / 12. 2D (a plane-strain strip of
+// the given thickness): c^2 = E / (rho (1 - nu^2)), nu' = nu / (1 - nu) in place of nu,
+// r^2 = thickness^2 / 12.
+double bar_omega(double young, double poisson, double rho, double length, double thickness,
+                 double width, bool plane_strain);
+
 // The deposit of a collapsed column: the height of the material (top particle + dx/2) in bins
 // of width dx along x from x0, the front (largest x of a particle) and the toe, the largest x
 // where the deposit is at least `min_layers` particles deep.

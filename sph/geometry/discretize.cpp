@@ -78,6 +78,8 @@ Discretization discretize(const Scene& sc) {
       if (m.profile == "cantilever")
         v.y += cantilever_mode1_velocity(p.x - m.profile_args[0], m.profile_args[1],
                                          m.profile_args[2], m.profile_args[3]);
+      else if (m.profile == "axial")
+        v.x += bar_mode1_velocity(p.x - m.profile_args[0], m.profile_args[1], m.profile_args[2]);
       material.push_back({p, v, {}, m.id, kFree, 0, 0, m.line});
       ++count;
     }

@@ -32,7 +32,8 @@ struct MaterialSpec {
   Polygon contour;
   Vec2 velocity;                // initial velocity
   // Initial velocity profile added to `velocity` (empty = none); `cantilever X0 L VF C0` is
-  // the first bending mode of a plate clamped at x = X0 (geometry/velocity_profile.h).
+  // the first bending mode of a plate clamped at x = X0, `axial X0 L V0` the first
+  // longitudinal mode of a bar clamped there (geometry/velocity_profile.h).
   std::string profile;
   double profile_args[4] = {0, 0, 0, 0};
   bool release = false;         // a release zone of the terrain (its area is reported)

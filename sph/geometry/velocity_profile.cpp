@@ -15,4 +15,10 @@ double cantilever_mode1_velocity(double x, double length, double vf, double c0) 
          (M * (std::cos(kx) - std::cosh(kx)) - N * (std::sin(kx) - std::sinh(kx))) / Q;
 }
 
+double bar_mode1_velocity(double x, double length, double v0) {
+  if (x <= 0.0 || !(length > 0.0)) return 0.0;
+  if (x >= length) return v0;
+  return v0 * std::sin(0.5 * 3.14159265358979323846 * x / length);
+}
+
 }  // namespace sph::geometry

@@ -174,15 +174,18 @@ Scene parse(const RecordFile& file) {
       m.id = static_cast<int>(id);
       for (std::size_t t = 2; t < r.tokens.size(); ++t) {
         if (r.tokens[t] == "velocity_profile") {
-          if (t + 5 >= r.tokens.size() || r.tokens[t + 1] != "cantilever")
-            file.fail(r, "velocity_profile",
-                      "expected 'velocity_profile cantilever X0 L VF C0' (clamp x [m], length "
-                      "[m], amplitude factor [-], bar wave speed [m/s])");
-          m.profile = r.tokens[t + 1];
-          for (int a = 0; a < 4; ++a)
+          const std::string usage =
+              "expected 'velocity_profile cantilever X0 L VF C0' (clamp x [m], length [m], "
+              "amplitude factor [-], bar wave speed [m/s]) or 'velocity_profile axial X0 L V0' "
+              "(clamp x [m], length [m], free-end speed [m/s])";
+          const std::string kind = t + 1 < r.tokens.size() ? r.tokens[t + 1] : "";
+          const int args = kind == "cantilever" ? 4 : kind == "axial" ? 3 : 0;
+          if (args == 0 || t + 1 + args >= r.tokens.size()) file.fail(r, "velocity_profile", usage);
+          m.profile = kind;
+          for (int a = 0; a < args; ++a)
             m.profile_args[a] = file.number(r, t + 2 + a, "velocity_profile");
           if (!(m.profile_args[1] > 0)) file.fail(r, "velocity_profile", "length must be positive");
-          t += 5;
+          t += 1 + args;
         } else if (r.tokens[t] == "porosity" && t + 1 < r.tokens.size()) {
           m.porosity = file.number(r, t + 1, "porosity");
           if (!(m.porosity >= 0.02 && m.porosity <= 0.98))

@@ -6,6 +6,10 @@
 #  - elastic simple shear in 3D (data/shear-elastic-3d, 600 steps, gamma 0.06): the shear stress
 #    sxz at the centre within 1 % of Hooke and of the Jaumann solution G sin(gamma), and the
 #    out-of-plane normal stress syy (zero in the exact solution) below 1 % of G;
+#  - the bar of data/elastic-bar-3d in its first axial mode at 5 mm (four particles across,
+#    3.35 periods): the period of the tip within 2 % of the clamped-free bar, T = 4 L / c with
+#    Rayleigh-Love's lateral inertia (measured +1.67 %), its STEP.DAT rows every NHIST steps,
+#    and those rows the same when the run is restarted half-way;
 #  - a 3D solid run restarted half-way ends exactly as the unbroken run (the state file's sxz,
 #    syz, ezz, exz, eyz columns, and the end-of-step acceleration ax ay az it carries);
 #  - the revolved column (data/column-axisymmetric): the discretised volume within 1 % of
@@ -32,6 +36,19 @@ awk -v dx=0.01 '/^# columns:/{for (k = 3; k <= NF; k++) {c = $k; sub(/\[.*/, "",
 
 run_scene "$B" "$S/data/shear-elastic-3d/scene.txt" "$W/shear" steps=600 output_every=50 || fail "shear: $(tail -1 "$W/shear/dlsph.log")"
 "$B/validate_ep" shear-elastic "$W/shear" --max-error 0.01 > "$W/shear.txt" || { cat "$W/shear.txt"; fail "3D shear off Hooke / Jaumann by more than 1 %"; }
+
+run_scene "$B" "$S/data/elastic-bar-3d/scene.txt" "$W/bar" spacing=0.005 dt=3.2e-5 steps=1875 history_every=12 ||
+  fail "bar: $(tail -1 "$W/bar/dlsph.log")"
+rows=$(grep -vc '^#' "$W/bar/STEP.DAT")
+[ "$rows" -eq 159 ] || fail "bar: $rows STEP.DAT rows, not 159 (every 12th step from 0 to 1872, and the frames of steps 1250 and 1875)"
+"$B/validate_ep" bar "$W/bar" --max-error 0.02 > "$W/bar.txt" || { cat "$W/bar.txt"; fail "the 3D bar's axial period off the clamped-free bar by more than 2 %"; }
+grep period_rel_error "$W/bar.txt"
+# STEP.DAT rows between frames survive a restart: 100 + 100 steps give the unbroken run's rows.
+cp "$S/data/elastic-bar-3d/scene.txt" "$W/bar-rs.txt"
+for kv in spacing=0.005 dt=3.2e-5 history_every=7 output_every=50; do set_key "$W/bar-rs.txt" "${kv%%=*}" "${kv#*=}"; done
+restart_pair "$B" "$W/bar-rs.txt" "$W/bar-rs" 100 100
+same_data "$W/bar-rs/one/STEP.DAT" "$W/bar-rs/two/STEP.DAT" || fail "bar: STEP.DAT with NHIST differs after a restart"
+[ "$(grep -vc '^#' "$W/bar-rs/two/STEP.DAT")" -eq 33 ] || fail "bar: the restarted STEP.DAT does not hold 33 rows (every 7th step and the frames)"
 grep -E "hooke|exact_sxy" "$W/shear.txt"
 id=$(awk '/^# track/{print $3; exit}' "$W/shear/STEP.DAT")
 awk -v id="$id" '/^# columns:/{for (k = 3; k <= NF; k++) {c = $k; sub(/\[.*/, "", c); col[c] = k - 2}; next}

@@ -184,6 +184,20 @@ TEST(VelocityProfile, CantileverFirstMode) {
   }
 }
 
+TEST(VelocityProfile, BarFirstAxialMode) {
+  using sph::geometry::bar_mode1_velocity;
+  EXPECT_DOUBLE_EQ(bar_mode1_velocity(0.0, 0.2, 0.5), 0.0);
+  EXPECT_DOUBLE_EQ(bar_mode1_velocity(-0.01, 0.2, 0.5), 0.0);
+  EXPECT_NEAR(bar_mode1_velocity(0.2, 0.2, 0.5), 0.5, 1e-12);
+  EXPECT_NEAR(bar_mode1_velocity(0.1, 0.2, 0.5), 0.5 * std::sqrt(0.5), 1e-12);
+  EXPECT_DOUBLE_EQ(bar_mode1_velocity(0.25, 0.2, 0.5), 0.5);   // past the free end
+  // The mode of u_tt = c^2 u_xx with u(0) = 0, u_x(L) = 0: v'' = -(pi / 2L)^2 v.
+  const double x = 0.07, e = 1e-4, k = 0.5 * 3.14159265358979323846 / 0.2;
+  const double d2 = (bar_mode1_velocity(x + e, 0.2, 0.5) - 2 * bar_mode1_velocity(x, 0.2, 0.5) +
+                     bar_mode1_velocity(x - e, 0.2, 0.5)) / (e * e);
+  EXPECT_NEAR(d2, -k * k * bar_mode1_velocity(x, 0.2, 0.5), 1e-4 * k * k);
+}
+
 TEST(VelocityProfile, SceneKeywordSetsParticleVelocities) {
   const std::string text =
       "mode elastic\ndensity 1000\nyoung 2e6\npoisson 0.3\nspacing 0.01\nsteps 1\ndt 1e-5\n"
@@ -199,4 +213,23 @@ TEST(VelocityProfile, SceneKeywordSetsParticleVelocities) {
                                          "spacing 0.01\nsteps 1\ndt 1\nmaterial 1 velocity_profile "
                                          "wobble 1 2 3 4\n 0 0\n 1 0\n 1 1\nend\n"),
                sph::InputError);
+  // The axial mode: three numbers, along x.
+  const auto a = sph::geometry::discretize(sph::io::parse_scene(
+      "t", "mode elastic\ndensity 1000\nyoung 2e6\npoisson 0.3\nspacing 0.01\nsteps 1\n"
+           "dt 1e-5\nmaterial 1 bar velocity_profile axial 0 0.2 0.4\n 0 0\n 0.2 0\n 0.2 0.02\n"
+           " 0 0.02\nend\n"));
+  for (int i = 0; i < a.particles.size(); ++i) {
+    EXPECT_DOUBLE_EQ(a.particles.v[i].y, 0.0);
+    EXPECT_DOUBLE_EQ(a.particles.v[i].x,
+                     sph::geometry::bar_mode1_velocity(a.particles.x[i].x, 0.2, 0.4));
+  }
+  // Too few numbers for the axial mode: refused, the message naming both forms.
+  try {
+    sph::io::parse_scene("t", "mode elastic\ndensity 1\nyoung 1\npoisson 0.3\nspacing 0.01\n"
+                              "steps 1\ndt 1\nmaterial 1 velocity_profile axial 0 0.2\n 0 0\n 1 0\n"
+                              " 1 1\nend\n");
+    ADD_FAILURE() << "an axial profile without its speed was accepted";
+  } catch (const sph::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("velocity_profile axial X0 L V0"), std::string::npos) << e.what();
+  }
 }
