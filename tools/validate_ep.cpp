@@ -143,22 +143,28 @@ int shear_mcc(const std::string& dir, sph::cli::Parser& cli) {
   return verdict(main_error, cli);
 }
 
-int plate(const std::string& dir, sph::cli::Parser& cli) {
-  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
-  const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
+// The time history of one STEP.DAT column for the first tracked particle.
+void first_track_series(const std::string& dir, const char* column, std::vector<double>& time,
+                        std::vector<double>& value) {
   sph::io::ColumnTable t(dir + "/STEP.DAT");
-  // 3D: the plate extruded across y is a beam of width W with free sides, bending in z.
-  const bool beam = par.dimension == 3;
-  const int ct = t.require("time"), cuy = t.require(beam ? "uz" : "uy"), cid = t.require("id");
-  std::vector<double> time, uy;
+  const int ct = t.require("time"), cv = t.require(column), cid = t.require("id");
   int id = 0;
   for (const auto& b : t.blocks())
     for (const auto& r : b.rows) {
       if (id == 0) id = static_cast<int>(r[cid]);
       if (static_cast<int>(r[cid]) != id) continue;
       time.push_back(r[ct]);
-      uy.push_back(r[cuy]);
+      value.push_back(r[cv]);
     }
+}
+
+int plate(const std::string& dir, sph::cli::Parser& cli) {
+  const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
+  const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
+  // 3D: the plate extruded across y is a beam of width W with free sides, bending in z.
+  const bool beam = par.dimension == 3;
+  std::vector<double> time, uy;
+  first_track_series(dir, beam ? "uz" : "uy", time, uy);
   const auto c = an::mean_crossings(time, uy);
   const double T = an::period_from_crossings(c);
   const double omega = beam ? an::beam_omega(par.young, par.density, L, H)
@@ -192,24 +198,16 @@ int bar(const std::string& dir, sph::cli::Parser& cli) {
   const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
   const double W = cli.get_double("--width", H);
   const bool plane_strain = par.dimension != 3;
-  sph::io::ColumnTable t(dir + "/STEP.DAT");
-  const int ct = t.require("time"), cux = t.require("ux"), cid = t.require("id");
   std::vector<double> time, ux;
-  int id = 0;
-  for (const auto& b : t.blocks())
-    for (const auto& r : b.rows) {
-      if (id == 0) id = static_cast<int>(r[cid]);
-      if (static_cast<int>(r[cid]) != id) continue;
-      time.push_back(r[ct]);
-      ux.push_back(r[cux]);
-    }
+  first_track_series(dir, "ux", time, ux);
   const auto c = an::mean_crossings(time, ux);
   const double T = an::period_from_crossings(c);
   const double pi = 3.14159265358979323846;
   const double omega =
       an::bar_omega(par.young, par.poisson, par.density, L, H, W, plane_strain);
   const double Tth = 2.0 * pi / omega;
-  const double T1d = 4.0 * L / std::sqrt(par.young / (par.density * (plane_strain ? 1.0 - par.poisson * par.poisson : 1.0)));
+  const double stiffening = plane_strain ? 1.0 - par.poisson * par.poisson : 1.0;
+  const double T1d = 4.0 * L / std::sqrt(par.young / (par.density * stiffening));
   double amp = 0.0;
   for (double u : ux) amp = std::max(amp, std::fabs(u));
   if (cli.has("--series")) {
