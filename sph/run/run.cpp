@@ -433,8 +433,24 @@ RunSummary run_loop(const Parameters& p, ParticleSetOf<D>& s, const io::StateHea
         if (box.contains(s.x[i])) continue;
         if (!p.outflow) {
           std::ostringstream os;
-          os << "particle left the domain at " << point_text<D>(s.x[i])
-             << "; the walls do not contain the material (scene key 'outflow 1' lets it leave)";
+          const double speed = std::sqrt(v2);
+          os << "particle left the domain at " << point_text<D>(s.x[i]) << " at " << speed << " m/s";
+          if (speed > warn_speed)
+            // Faster than the health check lets any particle be (the energy bound, with room
+            // for the energy a flow's pressure passes to its front): the scheme made the energy
+            // that threw it out.
+            os << ", " << speed / energy.speed() << " times the " << energy.speed()
+               << " m/s the scene's energy allows: the scheme made energy (a pressure spike on a "
+                  "free surface or at a wall, or a step too large for the forces: reduce DT), "
+                  "not the walls";
+          else if (dot(s.v[i], body.at(time)) < 0.0)
+            // Leaving upwards: thrown out by a pressure (a splash, or the surface row of a
+            // resting tank at twice its step), unless the walls are open above.
+            os << "; moving against gravity: a pressure threw it out of the walls (a splash over "
+                  "them, or a spike on a free surface at a step too large for it: reduce DT; "
+                  "scene key 'outflow 1' lets it leave)";
+          else
+            os << "; the walls do not contain the material (scene key 'outflow 1' lets it leave)";
           throw NumericalError(step, time, s.id[i], os.str());
         }
         if (gone.empty()) gone.assign(n, 0);

@@ -67,4 +67,15 @@ prepare big "$S/tests/pipeline/scenes/water-big.txt"
 "$B/dlsph" -C "$W/big" 2>"$W/big.log" || fail "54k particles: $(tail -1 "$W/big.log")"
 grep -q 'particle memory' "$W/big.log" || fail "memory not reported"
 finite "$W/big"
+# 7. The resting tank at four times its DT (2 ms at 5 mm; a known defect of the free surface,
+# docs/validation.md, "Larger steps on water at rest"): its surface row is thrown out of the
+# tank within 0.2 s. The stop must name the pressure and the step, not the walls alone.
+prepare tank "$S/data/hydrostatic/scene.txt"
+if "$B/dlsph" -C "$W/tank" --dt 2e-3 --steps 200 2>"$W/tank.log"; then
+  echo "note: the tank at DT 2 ms ran through (the surface defect is mended?)"
+else
+  grep -q 'left the domain.*moving against gravity: a pressure threw it out.*reduce DT' "$W/tank.log" ||
+    fail "the tank's stop does not name the pressure and the step: $(tail -1 "$W/tank.log")"
+fi
+finite "$W/tank"
 echo "water extremes: ok"
