@@ -37,6 +37,18 @@ for run in "$OUT/dambreak-3d:0.01:0.08" "$d5:0.005:0.03"; do
     echo "   -> FAIL (front_vs_2D $diff, bound $bound)"; echo "FAIL dambreak-3d-vs-2d-$dx" >> "$V"
   fi
 done
+# halves LABEL CASE COARSE FINE: the period error of validate_ep CASE must at least halve from
+# the run in COARSE (5 mm) to the run in FINE (2.5 mm).
+halves() {
+  _e5=$("$B/validate_ep" "$2" "$3" | awk '$1 == "period_rel_error" {print $2}')
+  _e25=$("$B/validate_ep" "$2" "$4" | awk '$1 == "period_rel_error" {print $2}')
+  echo "== $1: the period error from 5 to 2.5 mm, $_e5 -> $_e25"
+  if awk -v a="$_e5" -v b="$_e25" 'BEGIN{exit !(a != "" && b != "" && b <= 0.5 * a)}'; then
+    echo "   -> PASS (falls by at least half)"; echo "PASS $1-converges" >> "$V"
+  else
+    echo "   -> FAIL (does not fall by half)"; echo "FAIL $1-converges" >> "$V"
+  fi
+}
 # The elasto-plastic modes in 3D: simple shear, the cantilever beam (2.5 and 5 mm), the bar in
 # axial vibration (5, 3.33, 2.5 mm) and the axisymmetric column collapse (a = 0.5 and 1, at 2 and 1 cm).
 for s in shear-elastic-3d elastic-beam-3d column-axisymmetric; do ensure_run "$B" "$OUT" $s; done
@@ -59,14 +71,7 @@ echo "== elastic-beam-3d-5mm: period of the tip against Euler-Bernoulli beam the
 check_case "$V" elastic-beam-3d-5mm - "$B/validate_ep" plate "$b5"
 echo "== elastic-beam-3d (2.5 mm): period of the tip against Euler-Bernoulli beam theory"
 check_case "$V" elastic-beam-3d 0.02 "$B/validate_ep" plate "$OUT/elastic-beam-3d"
-e5=$("$B/validate_ep" plate "$b5" | awk '$1 == "period_rel_error" {print $2}')
-e25=$("$B/validate_ep" plate "$OUT/elastic-beam-3d" | awk '$1 == "period_rel_error" {print $2}')
-echo "== elastic-beam-3d: the period error from 5 to 2.5 mm, $e5 -> $e25"
-if awk -v a="$e5" -v b="$e25" 'BEGIN{exit !(a != "" && b != "" && b <= 0.5 * a)}'; then
-  echo "   -> PASS (falls by at least half)"; echo "PASS elastic-beam-3d-converges" >> "$V"
-else
-  echo "   -> FAIL (does not fall by half)"; echo "FAIL elastic-beam-3d-converges" >> "$V"
-fi
+halves elastic-beam-3d plate "$b5" "$OUT/elastic-beam-3d"
 # The bar in axial vibration (the beam's section and clamp, its first longitudinal mode) at
 # 5, 3.33 and 2.5 mm: each against the clamped-free bar within 2 %, and the error falling
 # from 5 to 2.5 mm (docs/validation-3d.md, "The bar").
@@ -82,14 +87,7 @@ for run in 0.005:3.2e-5:1875:12 0.0033333333:2.1333e-5:2813:19; do
 done
 echo "== elastic-bar-3d (2.5 mm): period of the tip's axial motion against the clamped-free bar"
 check_case "$V" elastic-bar-3d 0.02 "$B/validate_ep" bar "$OUT/elastic-bar-3d"
-e5=$("$B/validate_ep" bar "$OUT/elastic-bar-3d-0.005" | awk '$1 == "period_rel_error" {print $2}')
-e25=$("$B/validate_ep" bar "$OUT/elastic-bar-3d" | awk '$1 == "period_rel_error" {print $2}')
-echo "== elastic-bar-3d: the period error from 5 to 2.5 mm, $e5 -> $e25"
-if awk -v a="$e5" -v b="$e25" 'BEGIN{exit !(a != "" && b != "" && b <= 0.5 * a)}'; then
-  echo "   -> PASS (falls by at least half)"; echo "PASS elastic-bar-3d-converges" >> "$V"
-else
-  echo "   -> FAIL (does not fall by half)"; echo "FAIL elastic-bar-3d-converges" >> "$V"
-fi
+halves elastic-bar-3d bar "$OUT/elastic-bar-3d-0.005" "$OUT/elastic-bar-3d"
 for a in 0.5 1; do
   for dx in 0.02 0.01; do
     d="$OUT/column-axisymmetric-a$a-$dx"

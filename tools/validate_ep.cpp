@@ -158,6 +158,16 @@ void first_track_series(const std::string& dir, const char* column, std::vector<
     }
 }
 
+// With --series FILE: the time history as two columns, time and `column`.
+void write_series(sph::cli::Parser& cli, const std::string& what, const char* column,
+                  const std::vector<double>& time, const std::vector<double>& value) {
+  if (!cli.has("--series")) return;
+  sph::io::AtomicFile f(cli.get("--series"));
+  f.stream() << "# validate_ep " << what << "\n# columns: time[s] " << column << "\n";
+  for (std::size_t k = 0; k < time.size(); ++k) f.stream() << time[k] << " " << value[k] << "\n";
+  f.commit();
+}
+
 int plate(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
@@ -171,12 +181,7 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
                             : an::plate_omega(par.young, par.poisson, par.density, L, H);
   const double Tth = 2.0 * 3.14159265358979323846 / omega;
   const double amp = uy.empty() ? 0.0 : *std::max_element(uy.begin(), uy.end());
-  if (cli.has("--series")) {
-    sph::io::AtomicFile f(cli.get("--series"));
-    f.stream() << "# validate_ep plate " << dir << "\n# columns: time[s] uy_tip[m]\n";
-    for (std::size_t k = 0; k < time.size(); ++k) f.stream() << time[k] << " " << uy[k] << "\n";
-    f.commit();
-  }
+  write_series(cli, "plate " + dir, beam ? "uz_tip[m]" : "uy_tip[m]", time, uy);
   const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
   if (beam)
     std::printf("# oscillating beam (3D) L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho)\n", L, H);
@@ -210,12 +215,7 @@ int bar(const std::string& dir, sph::cli::Parser& cli) {
   const double T1d = 4.0 * L / std::sqrt(par.young / (par.density * stiffening));
   double amp = 0.0;
   for (double u : ux) amp = std::max(amp, std::fabs(u));
-  if (cli.has("--series")) {
-    sph::io::AtomicFile f(cli.get("--series"));
-    f.stream() << "# validate_ep bar " << dir << "\n# columns: time[s] ux_tip[m]\n";
-    for (std::size_t k = 0; k < time.size(); ++k) f.stream() << time[k] << " " << ux[k] << "\n";
-    f.commit();
-  }
+  write_series(cli, "bar " + dir, "ux_tip[m]", time, ux);
   const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
   std::printf("# bar in its first axial mode (%s) L = %g m, section %g x %g m; theory "
               "omega^2 = c^2 k^2 / (1 + nu^2 k^2 r^2), k = pi/(2L)\n",
