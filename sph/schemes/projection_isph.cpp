@@ -1,6 +1,7 @@
 #include "sph/schemes/projection_isph.h"
 
 #include <algorithm>
+#include <sstream>
 #include <stdexcept>
 
 #include "sph/physics/density_summation.h"
@@ -130,6 +131,7 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   terms::apply_stage(terms_, ProjectionStage::FreeSurface, st);   // sets every flag
   for (int i = 0; i < n; ++i)
     if (s.is_boundary(i)) s.free_surface[i] = 0;
+  record_collapse(s, step, time);
 
   // The projection and what acts after it.
   terms::apply_stage(terms_, ProjectionStage::Pressure, st);
@@ -152,6 +154,47 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
   s.v.swap(vnew_);
   s.rho = rho_star_;
   terms::apply_stage(terms_, ProjectionStage::Placement, st);
+}
+
+// Below this many flagged particles a surface is too small for a share to mean much.
+constexpr int kCollapseMinFlags = 20;
+// The share that warns: the sound runs of data/ lose at most 53 % (the resting tank's flicker,
+// 30 -> 14 flags), the failing ones 75-88 % (docs/validation.md).
+constexpr double kCollapseWarnShare = 0.7;
+
+template <int D>
+void ProjectionISPHOf<D>::record_collapse(const Particles& s, long step, double time) {
+  const int n = s.size();
+  if (static_cast<int>(free_before_.size()) == n) {
+    int of = 0, lost = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!free_before_[i]) continue;
+      ++of;
+      lost += !s.free_surface[i];
+    }
+    const double share = of > 0 ? static_cast<double>(lost) / of : 0.0;
+    if (of >= kCollapseMinFlags && share > collapse_.share)
+      collapse_ = {share, lost, of, step, time};
+  }
+  free_before_.assign(s.free_surface.begin(), s.free_surface.end());
+}
+
+template <int D>
+Health ProjectionISPHOf<D>::health(const Particles&) const {
+  Health h;
+  h.level = collapse_.share / kCollapseWarnShare;
+  if (h.level > 1.0) {
+    std::ostringstream os;
+    os << "step " << collapse_.step << " (t = " << collapse_.time << " s) unflagged "
+       << collapse_.lost << " of the " << collapse_.of
+       << " free-surface particles at once: a surface row pressed past rho0 together, and the "
+          "pressure solve, without its Dirichlet rows there, throws it. Either the step is too "
+          "large for the free surface to settle (reduce DT), or a long run at rest has paired "
+          "its surface rows (docs/validation.md, \"Larger steps on water at rest\"); the flow "
+          "near the surface is not to be trusted";
+    h.what = os.str();
+  }
+  return h;
 }
 
 template class ProjectionISPHOf<2>;

@@ -52,6 +52,8 @@ class ProjectionISPHOf : public SchemeOf<D> {
   StepBound stable_step(const Particles& s) const override;
   void advance(Particles& s, double dt, long step, double time, StepReport& report) override;
   const std::vector<V>& gauge_forces() const override { return gauge_force_; }
+  // Warns when a step unflagged most of the free surface at once (below).
+  Health health(const Particles& s) const override;
 
  private:
   Parameters p_;
@@ -71,6 +73,18 @@ class ProjectionISPHOf : public SchemeOf<D> {
   std::vector<V> ustar_, xn_, vnew_;
   std::vector<V> gauge_force_;
   double max_acc_ = 0.0;
+  // The free surface's collapse: the largest share of the flagged material particles that
+  // one step unflagged (of at least kCollapseMinFlags), and that step. A surface row pressed
+  // past rho0 together loses its Dirichlet rows at once, and the solve then throws it
+  // (docs/validation.md, "Larger steps on water at rest").
+  std::vector<char> free_before_;
+  struct Collapse {
+    double share = 0.0;
+    int lost = 0, of = 0;
+    long step = -1;
+    double time = 0.0;
+  } collapse_;
+  void record_collapse(const Particles& s, long step, double time);
 };
 using ProjectionISPH = ProjectionISPHOf<2>;
 using ProjectionISPH3 = ProjectionISPHOf<3>;

@@ -78,4 +78,11 @@ else
     fail "the tank's stop does not name the pressure and the step: $(tail -1 "$W/tank.log")"
 fi
 finite "$W/tank"
+# 8. The same tank at twice its DT runs through, 10 % of sqrt(g H) fast near its surface: the
+# free surface's collapse check names the step, the counts and the remedy.
+prepare tank2 "$S/data/hydrostatic/scene.txt"
+"$B/dlsph" -C "$W/tank2" --dt 1e-3 --steps 100 2>"$W/tank2.log" || fail "the tank at DT 1 ms stopped: $(tail -1 "$W/tank2.log")"
+grep -q 'warning: .*unflagged [0-9]* of the [0-9]* free-surface particles at once.*reduce DT' "$W/tank2.log" ||
+  fail "the tank at DT 1 ms gave no collapse warning"
+finite "$W/tank2"
 echo "water extremes: ok"
