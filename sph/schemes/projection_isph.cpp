@@ -158,8 +158,9 @@ void ProjectionISPHOf<D>::advance(Particles& s, double dt, long step, double tim
 
 // Below this many flagged particles a surface is too small for a share to mean much.
 constexpr int kCollapseMinFlags = 20;
-// The share that warns: the sound runs of data/ lose at most 53 % (the resting tank's flicker,
-// 30 -> 14 flags), the failing ones 75-88 % (docs/validation.md).
+// The share that warns: the runs of make test lose at most 53 % (the resting tank's flicker,
+// 30 -> 14 flags), those thrown at a larger DT 75-94 %, and the 10 s tank of make validate,
+// whose speeds miss their bound, 74 % once (docs/physics.md).
 constexpr double kCollapseWarnShare = 0.7;
 
 template <int D>
