@@ -88,6 +88,18 @@ done
 echo "== elastic-bar-3d (2.5 mm): period of the tip's axial motion against the clamped-free bar"
 check_case "$V" elastic-bar-3d 0.02 "$B/validate_ep" bar "$OUT/elastic-bar-3d"
 halves elastic-bar-3d bar "$OUT/elastic-bar-3d-0.005" "$OUT/elastic-bar-3d"
+# The tip's history at 5 and 2.5 mm against the bar's mode (docs/img/elastic-bar-3d.png).
+"$B/validate_ep" bar "$OUT/elastic-bar-3d-0.005" --series "$OUT/elastic-bar-3d-5mm.txt" > /dev/null
+"$B/validate_ep" bar "$OUT/elastic-bar-3d" --series "$OUT/elastic-bar-3d-2.5mm.txt" > "$OUT/elastic-bar-3d.txt"
+T=$(awk '$1 == "period_theory_s" {print $2}' "$OUT/elastic-bar-3d.txt")
+gnuplot -e "set terminal pngcairo size 960,420; set output '$OUT/elastic-bar-3d.png';
+  set xlabel 't [s]'; set ylabel 'u_x at the tip [mm]'; set key outside right top vertical;
+  set title 'Clamped bar in its first axial mode (3D, data/elastic-bar-3d): the tip';
+  T = $T; A = 0.4472136 / (2 * pi / T) * 1000; f(x) = A * sin(2 * pi * x / T);
+  plot f(x) w l lw 2 dt 2 lc rgb 'black' t sprintf('clamped-free bar, T = %.5f s', T),
+  '$OUT/elastic-bar-3d-5mm.txt' u 1:(\$2 * 1000) w l lw 1.5 t 'SPH, 5 mm',
+  '$OUT/elastic-bar-3d-2.5mm.txt' u 1:(\$2 * 1000) w l lw 1.5 t 'SPH, 2.5 mm'" &&
+  echo "   figure: $OUT/elastic-bar-3d.png"
 for a in 0.5 1; do
   for dx in 0.02 0.01; do
     d="$OUT/column-axisymmetric-a$a-$dx"
