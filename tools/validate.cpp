@@ -22,8 +22,8 @@
 #include "sph/analysis/surge_front.h"
 #include "sph/core/cli.h"
 #include "sph/core/error.h"
-#include "sph/io/atomic_file.h"
 #include "sph/geometry/lattice_spacing.h"
+#include "sph/io/atomic_file.h"
 #include "sph/io/column_table.h"
 #include "sph/io/parameters_file.h"
 

@@ -168,6 +168,21 @@ void write_series(sph::cli::Parser& cli, const std::string& what, const char* co
   f.commit();
 }
 
+// The rows of an oscillation's period against theory, the main error (the relative period
+// error) last, and the verdict on it.
+int period_report(sph::cli::Parser& cli, std::size_t crossings, double amplitude,
+                  double period_theory, double period) {
+  const double signed_error = period > 0 ? (period - period_theory) / period_theory : 1.0;
+  const double err = std::fabs(signed_error);
+  std::printf("crossings %zu\n", crossings);
+  std::printf("tip_amplitude_m %.5g\n", amplitude);
+  std::printf("period_theory_s %.5g\n", period_theory);
+  std::printf("period_sph_s %.5g\n", period);
+  std::printf("period_signed_error %.5f\n", signed_error);
+  std::printf("period_rel_error %.5f\n", err);
+  return verdict(err, cli);
+}
+
 int plate(const std::string& dir, sph::cli::Parser& cli) {
   const sph::Parameters par = sph::io::read_parameters(dir + "/2.dat");
   const double L = cli.get_double("--length", 0.2), H = cli.get_double("--thickness", 0.02);
@@ -182,18 +197,12 @@ int plate(const std::string& dir, sph::cli::Parser& cli) {
   const double Tth = 2.0 * 3.14159265358979323846 / omega;
   const double amp = uy.empty() ? 0.0 : *std::max_element(uy.begin(), uy.end());
   write_series(cli, "plate " + dir, beam ? "uz_tip[m]" : "uy_tip[m]", time, uy);
-  const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
   if (beam)
     std::printf("# oscillating beam (3D) L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho)\n", L, H);
   else
     std::printf("# oscillating plate L = %g m, H = %g m; theory omega^2 = E H^2 k^4/(12 rho (1-nu^2))\n", L, H);
   std::printf("# columns: measure value\n");
-  std::printf("crossings %zu\n", c.size());
-  std::printf("tip_amplitude_m %.5g\n", amp);
-  std::printf("period_theory_s %.5g\n", Tth);
-  std::printf("period_sph_s %.5g\n", T);
-  std::printf("period_rel_error %.5f\n", err);
-  return verdict(err, cli);
+  return period_report(cli, c.size(), amp, Tth, T);
 }
 
 // The first longitudinal mode of a clamped-free bar (data/elastic-bar-3d): the period of the
@@ -216,19 +225,12 @@ int bar(const std::string& dir, sph::cli::Parser& cli) {
   double amp = 0.0;
   for (double u : ux) amp = std::max(amp, std::fabs(u));
   write_series(cli, "bar " + dir, "ux_tip[m]", time, ux);
-  const double err = T > 0 ? std::fabs(T - Tth) / Tth : 1.0;
   std::printf("# bar in its first axial mode (%s) L = %g m, section %g x %g m; theory "
               "omega^2 = c^2 k^2 / (1 + nu^2 k^2 r^2), k = pi/(2L)\n",
               plane_strain ? "2D, plane strain" : "3D", L, W, H);
   std::printf("# columns: measure value\n");
-  std::printf("crossings %zu\n", c.size());
-  std::printf("tip_amplitude_m %.5g\n", amp);
   std::printf("period_one_dimensional_s %.5g\n", T1d);
-  std::printf("period_theory_s %.5g\n", Tth);
-  std::printf("period_sph_s %.5g\n", T);
-  std::printf("period_signed_error %.5f\n", T > 0 ? (T - Tth) / Tth : 1.0);
-  std::printf("period_rel_error %.5f\n", err);
-  return verdict(err, cli);
+  return period_report(cli, c.size(), amp, Tth, T);
 }
 
 int column(const std::string& dir, sph::cli::Parser& cli) {
